@@ -1,0 +1,72 @@
+"""The event logic of subroutines CTFORC, CT0CC and CTDVOU (Sec. 4.2).
+
+Event codes, as CTDVIN 790-830 stores their labels in BB(1..5) and CTDVOU
+prints BB(O6):
+
+====  =====  =====================================================
+code  label  meaning
+====  =====  =====================================================
+1     OC     the occupant has struck a compartment wall
+2     D      disengagement between vehicles commences
+3     S      separation between vehicles is complete
+4            a regular print line (no event)
+5     R      reengagement between vehicles has begun
+====  =====  =====================================================
+
+The vehicle condition switch O5 rests in one of three states between steps
+(1 engaged, 3 disengaged, 5 separated); within a step CTFORC moves it and
+CTDVOU prints the event and settles it.  `vehicle_transition` is that pair
+of subroutines as a table.  The occupant switch O4 flags OC once: the first
+time the occupant is beyond a wall (CT0CC 310-360).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+OC, D, S, REGULAR, R = 1, 2, 3, 4, 5
+LABELS = {OC: "OC", D: "D", S: "S", REGULAR: "", R: "R"}
+CODES = {label: code for code, label in LABELS.items() if label}
+
+ENGAGED, DISENGAGED, SEPARATED = 0, 1, 2
+"""States of O5 between steps (listing values 1, 3, 5)."""
+
+SEPARATION_MIN_TIME = 0.05
+"""S is not flagged before t = 0.05 s [s] (CTFORC 240)."""
+
+LOADING, HOLDING, UNLOADING, APART, APART_EARLY = range(5)
+"""What CTFORC saw this step: penetration growing (line 280), equal to its
+maximum (300), below it (310), none (250), none before 0.05 s (240)."""
+
+_NEXT = np.array([
+    # LOADING     HOLDING     UNLOADING   APART       APART_EARLY
+    [ENGAGED,    ENGAGED,    DISENGAGED, SEPARATED,  ENGAGED],  # engaged
+    [ENGAGED,    DISENGAGED, DISENGAGED, SEPARATED,  DISENGAGED],  # disengaged
+    [ENGAGED,    SEPARATED,  SEPARATED,  SEPARATED,  SEPARATED],  # separated
+], dtype=np.int8)
+_EVENT = np.array([
+    [0, 0, D, S, 0],  # engaged: CTFORC 320 (O5=2), 250 (O5=4)
+    [R, 0, 0, S, 0],  # disengaged: CTFORC 360 (O5=6), 250
+    [R, 0, 0, 0, 0],  # separated: CTFORC 360; 230 keeps O5 > 3
+], dtype=np.int8)
+
+
+def contact_condition(pen, pen_max_before):
+    """What CTFORC 210-310 saw: LOADING, HOLDING, UNLOADING or APART (int8, (N,)).
+
+    Parameters
+    ----------
+    pen : ndarray
+        Total penetration this step [in].
+    pen_max_before : ndarray
+        Largest penetration before this step [in] (D5 on entry).
+    """
+    cond = np.where(pen > pen_max_before, LOADING,
+                    np.where(pen == pen_max_before, HOLDING, UNLOADING))
+    return np.where(pen > 0, cond, APART).astype(np.int8)
+
+
+def vehicle_transition(state, condition, t):
+    """New O5 state and the vehicle event (0, D, S or R) of a step at time `t` [s]."""
+    column = np.where((condition == APART) & (t < SEPARATION_MIN_TIME), APART_EARLY, condition)
+    return _NEXT[state, column], _EVENT[state, column]

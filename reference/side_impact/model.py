@@ -1,0 +1,220 @@
+"""Equations of motion of the side impact (Sec. 3.2) with the program's logic.
+
+Three bodies: vehicle 1 (struck), vehicle 2 (striking), vehicle 1's
+occupant (a point mass).  State arrays have shape (3, 3, N): ``S[j, k]`` is
+coordinate j (0: X, 1: Y, 2: yaw psi) of body k (0: struck, 1: striking,
+2: occupant) for the N scenarios of a batch, in the space frame of
+Fig. III-1 (lb, in, s, rad).  Each ``S[j, k]`` is a contiguous (N,) array
+that the laws of `laws.py` take directly.
+
+`SideImpactModel` holds the per-scenario constants derived from the decks
+(CTDVIN), the initial state, and `forces`: CTFORC and CT0CC, which compute
+the generalised forces on the three bodies from positions, velocities and
+the laws' memory.  The integrator (CTVDYN) and the event logic (CTDVOU)
+live in their own modules so that the physics engine can use `forces` with
+its own integration.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from reference import units
+from reference.side_impact import events, laws
+from reference.side_impact.deck import INDEX
+from reference.side_impact.modes import law_set
+
+STRUCK, STRIKING, OCCUPANT = 0, 1, 2
+X, Y, YAW = 0, 1, 2
+
+
+class Memory(NamedTuple):
+    """Hysteresis memory of the laws, each (N,)."""
+
+    pen_max: np.ndarray
+    """Largest total penetration so far [in] (D5)."""
+    struck_crush: np.ndarray
+    """Crush of vehicle 1's side [in] (D1)."""
+    striking_crush: np.ndarray
+    """Crush of vehicle 2's front [in] (D2)."""
+    side_max: np.ndarray
+    """Largest side deformation so far [in] (D6)."""
+    side_min: np.ndarray
+    """Smallest side deformation so far [in] (D7)."""
+    restraint: np.ndarray
+    """The restraint law's memory (see the law of the mode)."""
+
+
+class Diagnostics(NamedTuple):
+    """What `forces` computed on the way, each (N,): for events, tables and plots."""
+
+    cos1: np.ndarray
+    """cos psi1 (C(1,1))."""
+    sin1: np.ndarray
+    """sin psi1 (C(2,1))."""
+    pen: np.ndarray
+    """Total penetration f [in] (D3)."""
+    crush_force: np.ndarray
+    """Crush force N on vehicle 2, along its axis [lb] (F2)."""
+    side_deformation: np.ndarray
+    """Side deformation d [in] (CTFORC 500)."""
+    side_force: np.ndarray
+    """Side force F on vehicle 2 along vehicle 1's x axis [lb] (F1)."""
+    tire_front: np.ndarray
+    """Lateral force of the front axle on vehicle 1, its y axis [lb]."""
+    tire_rear: np.ndarray
+    """Lateral force of the rear axle on vehicle 1, its y axis [lb]."""
+    occupant_dx: np.ndarray
+    """Occupant displacement from its initial position, vehicle 1's x [in] (S1)."""
+    occupant_dy: np.ndarray
+    """Occupant displacement from its initial position, vehicle 1's y [in] (S2)."""
+    restraint_x: np.ndarray
+    """Restraint force on the occupant, vehicle 1's x [lb] (CT0CC F1)."""
+    restraint_y: np.ndarray
+    """Restraint force on the occupant, vehicle 1's y [lb] (CT0CC F2)."""
+    contact: np.ndarray
+    """What CTFORC saw: events.LOADING, HOLDING, UNLOADING or APART (int8)."""
+    outside: np.ndarray
+    """bool: the occupant is beyond a compartment wall (CT0CC 320-350)."""
+
+
+class SideImpactModel:
+    """The side-impact model of N scenarios in one mode.
+
+    Parameters
+    ----------
+    values : ndarray, shape (32, N)
+        Validated deck values in line order (`Deck.as_array`, `DeckBatch.as_array`).
+    mode : str
+        A law set of `modes.MODES`.
+    """
+
+    def __init__(self, values: np.ndarray, mode: str):
+        self.laws = law_set(mode)
+        self.mode = mode
+        v = {name: values[i] for name, i in INDEX.items()}
+        self.n = values.shape[1]
+        self.values = values
+        self.a = v["struck_cg_to_front_axle"]  # B(1)
+        self.b = v["struck_cg_to_rear_axle"]  # -B(2), CTDVIN 190
+        self.c = v["struck_half_width"]  # C
+        self.e = v["striking_cg_to_front"]  # E
+        self.p = v["strike_point_x"]  # P
+        self.x30 = v["occupant_x"]  # X3, CTDVIN 320
+        self.y30 = v["occupant_y"]  # Y3, CTDVIN 330
+        self.k5 = v["restraint_stiffness"]  # K9
+        self.g5 = v["restraint_force_limit"]  # G9
+        self.k3 = v["side_stiffness"]
+        self.g3 = v["side_force_limit"]
+        self.k4 = units.lb_per_rad_from_lb_per_deg(v["tire_stiffness"])  # CTDVIN 480
+        self.g4 = v["tire_force_limit"]
+        self.walls = tuple(v[f"compartment_{s}"] for s in ("rear", "front", "left", "right"))
+        self.crush = laws.crush_parameters(
+            v["struck_crush_stiffness"], v["struck_crush_limit"],
+            v["striking_crush_stiffness"], v["striking_crush_limit"],
+            as_run=self.laws.crush_as_run,
+        )
+        masses = units.mass_from_weight(
+            np.stack([v["struck_weight"], v["striking_weight"], v["occupant_weight"]]))  # 270
+        self.mass = np.empty((3, 3, self.n))
+        self.mass[X] = masses  # CTDVIN 220-280: M(1,k) = M(2,k)
+        self.mass[Y] = masses
+        self.mass[YAW, STRUCK] = v["struck_yaw_inertia"]  # M(3,1)
+        self.mass[YAW, STRIKING] = v["striking_yaw_inertia"]  # M(3,2)
+        self.mass[YAW, OCCUPANT] = np.inf  # M(3,3) = 0: CTVDYN 180 skips the occupant's yaw
+
+    def initial_state(self) -> tuple[np.ndarray, np.ndarray]:
+        """Positions S and velocities V at t = 0, each (3, 3, N) (CTDVIN 300-430, Fig. III-1).
+
+        Vehicle 1's CG at the origin heading along X; vehicle 2's front end at
+        the strike point (p, c) on vehicle 1's right side, heading along -Y
+        turned by psi20; the occupant at (x30, y30) moving with vehicle 1.
+        """
+        v = {name: self.values[i] for name, i in INDEX.items()}
+        S = np.zeros((3, 3, self.n))
+        V = np.zeros((3, 3, self.n))
+        yaw2 = units.rad_from_deg(v["striking_yaw"])  # CTDVIN 160
+        cos2, sin2 = np.cos(yaw2), np.sin(yaw2)  # CTDVIN 350-360
+        S[YAW, STRIKING] = yaw2
+        S[X, STRIKING] = self.p - self.e * sin2  # CTDVIN 370
+        S[Y, STRIKING] = self.c + self.e * cos2  # CTDVIN 380
+        S[X, OCCUPANT] = self.x30
+        S[Y, OCCUPANT] = self.y30
+        V[X, STRUCK] = units.in_s_from_mph(v["struck_speed"])  # CTDVIN 390
+        speed2 = -units.in_s_from_mph(v["striking_speed"])  # CTDVIN 400
+        V[X, STRIKING] = -speed2 * sin2  # CTDVIN 410
+        V[Y, STRIKING] = speed2 * cos2  # CTDVIN 420
+        V[X, OCCUPANT] = V[X, STRUCK]  # CTDVIN 430
+        return S, V
+
+    def initial_memory(self) -> Memory:
+        """Memory at t = 0: nothing crushed, deformed or yielded."""
+        zero = np.zeros(self.n)
+        return Memory(zero, zero, zero, zero, zero, zero)
+
+    def forces(self, S: np.ndarray, V: np.ndarray, memory: Memory) -> tuple[np.ndarray, Memory, Diagnostics]:
+        """Generalised forces on the three bodies (CTFORC 140-870, CT0CC 160-360).
+
+        Parameters
+        ----------
+        S, V : ndarray, shape (3, 3, N)
+            Positions and velocities (space frame).
+        memory : Memory
+
+        Returns
+        -------
+        F : ndarray, shape (3, 3, N)
+            Forces [lb] and moments [lb-in] on each body; F[YAW, OCCUPANT] = 0.
+        memory : Memory
+            The laws' memory after this evaluation.
+        diagnostics : Diagnostics
+        """
+        cos1, sin1 = np.cos(S[YAW, STRUCK]), np.sin(S[YAW, STRUCK])  # CTVDYN 280-290
+        cos2, sin2 = np.cos(S[YAW, STRIKING]), np.sin(S[YAW, STRIKING])
+        # Crush: total penetration along vehicle 2's axis (Sec. 3.3).
+        x1 = S[X, STRIKING] - S[X, STRUCK]  # CTFORC 140
+        y1 = S[Y, STRIKING] - S[Y, STRUCK]  # CTFORC 150
+        cos_rel = sin2 * sin1 + cos1 * cos2  # CTFORC 160: cos(psi2 - psi1)
+        gap = self.c - y1 * cos1 + x1 * sin1  # CTFORC 170
+        reach = gap / cos_rel  # CTFORC 180
+        pen = self.e + reach  # CTFORC 190
+        in_contact = pen > 0  # CTFORC 210
+        crush_force, pen_max, f1, f2 = laws.crush_force(
+            pen, memory.pen_max, memory.struck_crush, memory.striking_crush, self.crush)
+        # Side deformation along vehicle 1's x axis (Sec. 3.4).
+        d = x1 * cos1 + y1 * sin1 - reach * (sin2 * cos1 - cos2 * sin1) - self.p  # CTFORC 490-500
+        side_force, side_max, side_min = laws.side_force(
+            d, memory.side_max, memory.side_min, self.k3, self.g3, in_contact)
+        F = np.zeros((3, 3, self.n))
+        F[X, STRIKING] = side_force * cos1 - crush_force * sin2  # CTFORC 620
+        F[Y, STRIKING] = side_force * sin1 + crush_force * cos2  # CTFORC 630
+        F[X, STRUCK] = -F[X, STRIKING]  # CTFORC 640
+        F[Y, STRUCK] = -F[Y, STRIKING]  # CTFORC 650
+        F[YAW, STRUCK] = side_force * self.c - crush_force * (x1 * cos2 + y1 * sin2)  # CTFORC 660
+        F[YAW, STRIKING] = -side_force * gap  # CTFORC 670
+        # Tires of vehicle 1, lumped per axle (Sec. 3.5).
+        v_forward = np.abs(V[X, STRUCK] * cos1 + V[Y, STRUCK] * sin1)  # CTFORC 700
+        v_side = V[Y, STRUCK] * cos1 - V[X, STRUCK] * sin1  # CTFORC 710
+        yaw_rate = V[YAW, STRUCK]
+        tire_front = laws.tire_force(v_side + self.a * yaw_rate, v_forward, self.k4, self.g4)  # 740
+        tire_rear = laws.tire_force(v_side - self.b * yaw_rate, v_forward, self.k4, self.g4)
+        tires = tire_front + tire_rear  # CTFORC 820: F3
+        F[YAW, STRUCK] += tire_front * self.a - tire_rear * self.b  # CTFORC 830
+        F[X, STRUCK] -= tires * sin1  # CTFORC 850
+        F[Y, STRUCK] += tires * cos1  # CTFORC 860
+        # Occupant restraint (Sec. 3.6).
+        ox = S[X, OCCUPANT] - S[X, STRUCK]  # CT0CC 160
+        oy = S[Y, OCCUPANT] - S[Y, STRUCK]  # CT0CC 170
+        dx = ox * cos1 + oy * sin1 - self.x30  # CT0CC 180, 200
+        dy = oy * cos1 - ox * sin1 - self.y30  # CT0CC 190, 210
+        bx, by, restraint = self.laws.restraint_force(dx, dy, self.k5, self.g5, memory.restraint)
+        F[X, OCCUPANT] = bx * cos1 - by * sin1  # CT0CC 290
+        F[Y, OCCUPANT] = by * cos1 + bx * sin1  # CT0CC 300
+        outside = laws.outside_compartment(dx, dy, *self.walls)
+        memory = Memory(pen_max, f1, f2, side_max, side_min, restraint)
+        contact = events.contact_condition(pen, memory.pen_max)
+        diagnostics = Diagnostics(cos1, sin1, pen, crush_force, d, side_force, tire_front,
+                                  tire_rear, dx, dy, bx, by, contact, outside)
+        return F, memory, diagnostics

@@ -1,0 +1,382 @@
+"""What a side-impact run records, and the result object every backend returns.
+
+`Monitor` is called once per step by a runner (the reference CTVDYN loop or
+the physics engine) with the state after the step and what the force
+evaluation computed.  It carries the event logic of CTDVOU, records the
+print-period rows and the event lines (or every step, or none), and keeps
+the summary peaks.  `Monitor.result` assembles a `SideImpactResult`, which
+the printout, CSV and JSON writers, plots and GIFs take whichever backend
+produced it.
+
+Rows hold raw quantities in the model's units (`ROW_FIELDS`, `ROW_UNITS`);
+the report's derived columns and units are made at the edge
+(`printout.table_columns`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from reference import units
+from reference.side_impact import events
+from reference.side_impact.deck import Deck, DeckBatch
+from reference.side_impact.model import OCCUPANT, STRIKING, STRUCK, X, Y, YAW, Diagnostics, Memory
+
+ROW_FIELDS: tuple[str, ...] = (
+    "t",
+    "x_1", "y_1", "yaw_1", "x_2", "y_2", "yaw_2", "x_3", "y_3",
+    "vx_1", "vy_1", "w_1", "vx_2", "vy_2", "w_2", "vx_3", "vy_3",
+    "ax_1", "ay_1", "alpha_1", "ax_2", "ay_2", "alpha_2", "ax_3", "ay_3",
+    "pen", "pen_1", "pen_2", "crush_force", "side_deformation", "side_force",
+    "tire_front", "tire_rear", "occupant_dx", "occupant_dy", "restraint_x", "restraint_y",
+)
+"""Row columns: time; position, velocity, acceleration of bodies 1 (struck),
+2 (striking), 3 (occupant) in the space frame; then the force evaluation's
+quantities (`model.Diagnostics`), with pen_1, pen_2 the crush D1, D2."""
+
+ROW_UNITS: dict[str, str] = {
+    "t": "s",
+    **{f"{q}_{b}": "in" for q in ("x", "y") for b in (1, 2, 3)},
+    **{f"yaw_{b}": "rad" for b in (1, 2)},
+    **{f"{q}_{b}": "in/s" for q in ("vx", "vy") for b in (1, 2, 3)},
+    **{f"w_{b}": "rad/s" for b in (1, 2)},
+    **{f"{q}_{b}": "in/s^2" for q in ("ax", "ay") for b in (1, 2, 3)},
+    **{f"alpha_{b}": "rad/s^2" for b in (1, 2)},
+    "pen": "in", "pen_1": "in", "pen_2": "in", "crush_force": "lb", "side_deformation": "in",
+    "side_force": "lb", "tire_front": "lb", "tire_rear": "lb", "occupant_dx": "in",
+    "occupant_dy": "in", "restraint_x": "lb", "restraint_y": "lb",
+}
+COL = {name: i for i, name in enumerate(ROW_FIELDS)}
+
+# Flat (3*3) indices of the eight integrated coordinates, in ROW_FIELDS order.
+_COORDS = np.array([3 * j + k for k, j in ((STRUCK, X), (STRUCK, Y), (STRUCK, YAW),
+                                           (STRIKING, X), (STRIKING, Y), (STRIKING, YAW),
+                                           (OCCUPANT, X), (OCCUPANT, Y))])
+
+RECORD_MODES = ("print", "steps", "summary")
+"""print: print-period rows and event lines (the report's tables); steps:
+every step and the event lines; summary: no rows, only events and peaks."""
+
+SUMMARY_FIELDS: dict[str, str] = {
+    "occupant_peak_lateral": "in/s^2",
+    "occupant_peak_lateral_time": "s",
+    "occupant_first_peak_lateral": "in/s^2",
+    "occupant_first_peak_lateral_time": "s",
+    "occupant_peak": "in/s^2",
+    "occupant_peak_time": "s",
+    "occupant_max_excursion": "in",
+    "struck_peak_acc": "in/s^2",
+    "striking_peak_acc": "in/s^2",
+    "struck_max_pen": "in",
+    "striking_max_pen": "in",
+    "peak_crush_force": "lb",
+    "peak_side_force": "lb",
+    "peak_restraint_force": "lb",
+    "collision_time": "s",
+    "separation_time": "s",
+}
+"""Per-scenario summary in the model's units.  Peaks are over every step;
+the occupant's first lateral peak is the first local maximum of |lateral
+acceleration| on the print grid (the figure Table III-3 quotes);
+collision_time is the first D event, separation_time the first S (NaN if
+none)."""
+
+
+class Monitor:
+    """Events, recording and summary of N scenarios, fed one step at a time.
+
+    Parameters
+    ----------
+    dt : ndarray, shape (N,)
+        Calculation period per scenario [s].
+    n_steps : ndarray of int, shape (N,)
+        Steps per scenario after t = 0 (the run ends at n_steps * dt).
+    n_print : ndarray of int, shape (N,)
+        Steps between regular print lines (CTDVOU 390-420, 970).
+    record : str
+        One of RECORD_MODES.
+    """
+
+    def __init__(self, dt, n_steps, n_print, record: str = "print"):
+        if record not in RECORD_MODES:
+            raise ValueError(f"record = {record!r} is unknown; valid: {', '.join(RECORD_MODES)}")
+        self.n = len(dt)
+        self.dt = np.asarray(dt, dtype=np.float64)
+        self.n_steps = np.asarray(n_steps)
+        self.grid_print = np.asarray(n_print)
+        self.n_print = np.ones_like(self.grid_print) if record == "steps" else self.grid_print
+        self.record = record
+        self.vehicle_state = np.full(self.n, events.ENGAGED, dtype=np.int8)  # O5 = 1 (CTDVIN 840)
+        self.occupant_flagged = np.zeros(self.n, dtype=bool)  # O4 = 1
+        self._rows: list[tuple[np.ndarray, np.ndarray, int]] = []
+        self._events: list[tuple[np.ndarray, np.ndarray, int]] = []
+        nan = np.full(self.n, np.nan)
+        self.summary = {name: (np.zeros(self.n) if unit != "s" else nan.copy())
+                        for name, unit in SUMMARY_FIELDS.items()}
+        self._grid_prev = np.full((2, self.n), -np.inf)  # the last two grid values
+        self._grid_max = np.full((2, self.n), -np.inf)  # largest grid value and its time
+        self._grid_prev_t = np.zeros(self.n)
+
+    def observe(self, k: int, S, V, A, memory: Memory, diag: Diagnostics) -> None:
+        """Take the state after step k (k = 0: the initial state) and what `forces` saw."""
+        active = k <= self.n_steps
+        all_active = bool(active.all())
+        t = k * self.dt
+        # CT0CC 310-360, CTDVOU 230-270: OC once.
+        oc = diag.outside & ~self.occupant_flagged & active
+        self.occupant_flagged |= oc
+        # CTFORC 210-360, CTDVOU 280-380: D, S, R.
+        state, vehicle_event = events.vehicle_transition(self.vehicle_state, diag.contact, t)
+        if not all_active:
+            state = np.where(active, state, self.vehicle_state)
+            vehicle_event = np.where(active, vehicle_event, 0)
+        self.vehicle_state = state
+        regular = active & (k % self.n_print == 0)
+        grid = active & (k % self.grid_print == 0)
+        lines = [(oc, events.OC)]
+        lines += [(vehicle_event == code, code) for code in (events.D, events.S, events.R)]
+        for mask, code in lines:
+            if mask.any():
+                sel = np.flatnonzero(mask)
+                self._events.append((sel, t[sel], code))
+        if self.record != "summary":
+            # CTDVOU prints OC, then the vehicle event, then the regular line.
+            for mask, code in (*lines, (regular, events.REGULAR)):
+                if mask.any():
+                    sel = np.flatnonzero(mask)
+                    self._rows.append((sel, self._snapshot(sel, t, S, V, A, memory, diag), code))
+        self._update_summary(t, A, memory, diag, None if all_active else active, grid)
+
+    def _snapshot(self, sel, t, S, V, A, memory: Memory, diag: Diagnostics) -> np.ndarray:
+        n = self.n
+        parts = [
+            t[sel][None],
+            S.reshape(9, n)[_COORDS][:, sel],
+            V.reshape(9, n)[_COORDS][:, sel],
+            A.reshape(9, n)[_COORDS][:, sel],
+            np.stack([diag.pen, memory.struck_crush, memory.striking_crush, diag.crush_force,
+                      diag.side_deformation, diag.side_force, diag.tire_front, diag.tire_rear,
+                      diag.occupant_dx, diag.occupant_dy, diag.restraint_x, diag.restraint_y])[:, sel],
+        ]
+        return np.concatenate(parts).T
+
+    def _update_summary(self, t, A, memory: Memory, diag: Diagnostics, active, grid) -> None:
+        s = self.summary
+        occ_lat = np.abs(A[Y, OCCUPANT] * diag.cos1 - A[X, OCCUPANT] * diag.sin1)  # CTDVOU 800
+        occ = np.hypot(A[X, OCCUPANT], A[Y, OCCUPANT])
+        pairs = (
+            ("occupant_peak_lateral", occ_lat, "occupant_peak_lateral_time"),
+            ("occupant_peak", occ, "occupant_peak_time"),
+            ("occupant_max_excursion", np.hypot(diag.occupant_dx, diag.occupant_dy), None),
+            ("struck_peak_acc", np.hypot(A[X, STRUCK], A[Y, STRUCK]), None),
+            ("striking_peak_acc", np.hypot(A[X, STRIKING], A[Y, STRIKING]), None),
+            ("struck_max_pen", memory.struck_crush, None),
+            ("striking_max_pen", memory.striking_crush, None),
+            ("peak_crush_force", diag.crush_force, None),
+            ("peak_side_force", np.abs(diag.side_force), None),
+            ("peak_restraint_force", np.hypot(diag.restraint_x, diag.restraint_y), None),
+        )
+        for name, value, time_name in pairs:
+            better = value > s[name]
+            if active is not None:
+                better &= active
+            s[name] = np.where(better, value, s[name])
+            if time_name:
+                s[time_name] = np.where(better, t, s[time_name])
+        if grid.any():
+            self._update_first_peak(t, occ_lat, grid)
+
+    def _update_first_peak(self, t, value, grid) -> None:
+        """First local maximum of the print-grid values: v[i-1] <= v[i] > v[i+1]."""
+        s = self.summary
+        before, last = self._grid_prev
+        found = (grid & np.isnan(s["occupant_first_peak_lateral_time"])
+                 & (last >= before) & (last > value))
+        s["occupant_first_peak_lateral"] = np.where(found, last, s["occupant_first_peak_lateral"])
+        s["occupant_first_peak_lateral_time"] = np.where(
+            found, self._grid_prev_t, s["occupant_first_peak_lateral_time"])
+        higher = grid & (value > self._grid_max[0])
+        self._grid_max[0] = np.where(higher, value, self._grid_max[0])
+        self._grid_max[1] = np.where(higher, t, self._grid_max[1])
+        self._grid_prev[0] = np.where(grid, last, before)
+        self._grid_prev[1] = np.where(grid, value, last)
+        self._grid_prev_t = np.where(grid, t, self._grid_prev_t)
+
+    def result(self, decks: DeckBatch, mode: str, method: str, final_state) -> SideImpactResult:
+        """Assemble the result after the last step."""
+        s = {name: value.copy() for name, value in self.summary.items()}
+        no_peak = np.isnan(s["occupant_first_peak_lateral_time"])
+        s["occupant_first_peak_lateral"] = np.where(no_peak, self._grid_max[0], s["occupant_first_peak_lateral"])
+        s["occupant_first_peak_lateral_time"] = np.where(no_peak, self._grid_max[1],
+                                                         s["occupant_first_peak_lateral_time"])
+        ev_sel, ev_t, ev_code = _concat(self._events, 1)
+        for name, code in (("collision_time", events.D), ("separation_time", events.S)):
+            first = np.full(self.n, np.nan)
+            mask = ev_code == code
+            # events arrive in time order, so the first per scenario is the first seen
+            idx, pos = np.unique(ev_sel[mask], return_index=True)
+            first[idx] = ev_t[mask][pos]
+            s[name] = first
+        row_sel, rows, row_code = _concat(self._rows, len(ROW_FIELDS))
+        S, V = final_state
+        finite = np.isfinite(S).all(axis=(0, 1)) & np.isfinite(V).all(axis=(0, 1))
+        status = np.where(finite, 0, -1)
+        return SideImpactResult.assemble(decks.as_array(), decks.identification, mode, method,
+                                         self.record, row_sel, rows, row_code,
+                                         ev_sel, ev_t, ev_code, s, status)
+
+
+def _concat(chunks, width):
+    """Concatenate (selection, values, code) chunks, ordered by scenario (stable)."""
+    if not chunks:
+        empty = np.zeros((0, width)) if width > 1 else np.zeros(0)
+        return np.zeros(0, int), empty, np.zeros(0, np.int8)
+    sel = np.concatenate([c[0] for c in chunks])
+    values = np.concatenate([c[1] for c in chunks])
+    code = np.concatenate([np.full(len(c[0]), c[2], dtype=np.int8) for c in chunks])
+    order = np.argsort(sel, kind="stable")
+    return sel[order], values[order], code[order]
+
+
+STATUS_MESSAGES = {
+    0: "The run reached its stop time.",
+    -1: "The state became non-finite (NaN or inf) before the stop time.",
+}
+
+
+@dataclass(frozen=True)
+class SideImpactResult:
+    """The outcome of N side-impact runs, from the reference solver or the engine.
+
+    Attributes
+    ----------
+    decks : ndarray, shape (32, N)
+        The deck values each scenario ran with (overrides applied).
+    identification : tuple of float
+        The decks' identification numbers (CTDVAR 880).
+    mode, method, record : str
+        Law set, integration method and what was recorded.
+    rows : ndarray, shape (R, len(ROW_FIELDS))
+        All recorded rows, scenario after scenario, in print order.
+    row_code : ndarray of int8, shape (R,)
+        events.REGULAR for a print line, else the event code of the line.
+    offsets : ndarray, shape (N + 1,)
+        Scenario i's rows are ``rows[offsets[i]:offsets[i + 1]]``.
+    event_offsets, event_time, event_code : ndarray
+        Scenario i's events (time [s], code) are at
+        ``event_offsets[i]:event_offsets[i + 1]``, in time order.
+    summary : dict of ndarray (N,)
+        `SUMMARY_FIELDS`, in the model's units.
+    status : ndarray of int, shape (N,)
+        0: reached the stop time; -1: the state became non-finite.
+    """
+
+    decks: np.ndarray
+    identification: tuple
+    mode: str
+    method: str
+    record: str
+    rows: np.ndarray
+    row_code: np.ndarray
+    offsets: np.ndarray
+    event_offsets: np.ndarray
+    event_time: np.ndarray
+    event_code: np.ndarray
+    summary: dict
+    status: np.ndarray
+
+    @classmethod
+    def assemble(cls, decks, identification, mode, method, record, row_sel, rows, row_code,
+                 ev_sel, ev_t, ev_code, summary, status) -> SideImpactResult:
+        n = decks.shape[1]
+        return cls(
+            decks=decks, identification=identification, mode=mode, method=method, record=record, rows=rows, row_code=row_code,
+            offsets=np.searchsorted(row_sel, np.arange(n + 1)),
+            event_offsets=np.searchsorted(ev_sel, np.arange(n + 1)),
+            event_time=ev_t, event_code=ev_code, summary=summary, status=status,
+        )
+
+    def __len__(self) -> int:
+        return self.decks.shape[1]
+
+    @property
+    def message(self) -> str:
+        """The status in words (the worst over the batch)."""
+        return STATUS_MESSAGES[int(self.status.min())]
+
+    def deck(self, i: int = 0) -> Deck:
+        """Scenario i's deck."""
+        return Deck.from_array(self.decks[:, i], self.identification)
+
+    def scenario(self, i: int) -> SideImpactResult:
+        """Scenario i alone, as a result of one."""
+        r0, r1 = self.offsets[i], self.offsets[i + 1]
+        e0, e1 = self.event_offsets[i], self.event_offsets[i + 1]
+        return SideImpactResult(
+            decks=self.decks[:, i:i + 1], identification=self.identification, mode=self.mode, method=self.method, record=self.record,
+            rows=self.rows[r0:r1], row_code=self.row_code[r0:r1],
+            offsets=np.array([0, r1 - r0]), event_offsets=np.array([0, e1 - e0]),
+            event_time=self.event_time[e0:e1], event_code=self.event_code[e0:e1],
+            summary={k: v[i:i + 1] for k, v in self.summary.items()}, status=self.status[i:i + 1],
+        )
+
+    def column(self, name: str, i: int = 0) -> np.ndarray:
+        """Scenario i's recorded values of one ROW_FIELDS column."""
+        return self.rows[self.offsets[i]:self.offsets[i + 1], COL[name]]
+
+    def codes(self, i: int = 0) -> np.ndarray:
+        """Scenario i's row codes."""
+        return self.row_code[self.offsets[i]:self.offsets[i + 1]]
+
+    def events(self, i: int = 0) -> list[tuple[float, str]]:
+        """Scenario i's events as (time [s], label) in time order."""
+        e0, e1 = self.event_offsets[i], self.event_offsets[i + 1]
+        return [(float(t), events.LABELS[int(c)])
+                for t, c in zip(self.event_time[e0:e1], self.event_code[e0:e1])]
+
+    def summary_columns(self) -> dict[str, np.ndarray]:
+        """The scalar summary keys of the JSON file, in crash units, each (N,).
+
+        Accelerations in g, lengths in in, forces in lb, times in s.
+        """
+        s = self.summary
+        g = units.g_from_in_s2
+        return {
+            "occupant_peak_lateral_g": g(s["occupant_peak_lateral"]),
+            "occupant_peak_lateral_time_s": s["occupant_peak_lateral_time"],
+            "occupant_first_peak_lateral_g": g(s["occupant_first_peak_lateral"]),
+            "occupant_first_peak_lateral_time_s": s["occupant_first_peak_lateral_time"],
+            "occupant_peak_g": g(s["occupant_peak"]),
+            "occupant_peak_time_s": s["occupant_peak_time"],
+            "occupant_max_excursion_in": s["occupant_max_excursion"],
+            "collision_time_s": s["collision_time"],
+            "separation_time_s": s["separation_time"],
+            "struck_max_pen_in": s["struck_max_pen"],
+            "striking_max_pen_in": s["striking_max_pen"],
+            "struck_peak_decel_g": g(s["struck_peak_acc"]),
+            "striking_peak_decel_g": g(s["striking_peak_acc"]),
+            "peak_crush_force_lb": s["peak_crush_force"],
+            "peak_side_force_lb": s["peak_side_force"],
+            "peak_restraint_force_lb": s["peak_restraint_force"],
+        }
+
+    def summary_dict(self, i: int = 0) -> dict:
+        """Scenario i's summary as JSON-ready data: scalars (None for NaN), events, deck."""
+        scalars = {k: _json_number(v[i]) for k, v in self.summary_columns().items()}
+        return {
+            **scalars,
+            "events": [{"time_s": t, "code": label} for t, label in self.events(i)],
+            "mode": self.mode,
+            "method": self.method,
+            "status": int(self.status[i]),
+            "message": STATUS_MESSAGES[int(self.status[i])],
+            "deck": self.deck(i).as_dict(),
+        }
+
+
+def _json_number(x) -> float | None:
+    x = float(x)
+    return None if math.isnan(x) else x

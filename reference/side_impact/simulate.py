@@ -1,0 +1,113 @@
+"""The reference runner: the 1969 program's main loop (CTDV03) in numpy.
+
+`simulate` is shaped like `scipy.integrate.solve_ivp`: it takes decks and
+options and returns one `SideImpactResult`.  A batch of N decks runs in one
+numpy pass, and scenario i of a batch is exactly the single run of deck i.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from reference.side_impact.deck import INDEX, Deck, DeckBatch, as_batch
+from reference.side_impact.integrator import ctvdyn_step
+from reference.side_impact.modes import DEFAULT_MODE
+from reference.side_impact.model import SideImpactModel
+from reference.side_impact.result import Monitor, SideImpactResult
+
+METHODS = ("ctvdyn",)
+"""Integration methods of the reference solver: the report's CTVDYN."""
+
+
+def step_counts(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Steps to the stop time and steps between print lines, per scenario.
+
+    CTDV03 280-320 steps on while T <= T1; CTDVOU 390-420 and 970 print when
+    the count-down from T3 by T2 reaches zero, i.e. every ceil(T3/T2) steps.
+    A relative tolerance of 1e-9 stands in for the exact decimal arithmetic
+    (0.2 / 0.001 is 200 steps, 0.01 / 0.001 is 10).
+    """
+    t_stop = values[INDEX["stop_time"]]
+    dt = values[INDEX["calc_period"]]
+    t_print = values[INDEX["print_period"]]
+    n_steps = np.floor(t_stop / dt * (1 + 1e-9)).astype(np.int64)
+    n_print = np.ceil(t_print / dt * (1 - 1e-9)).astype(np.int64)
+    return n_steps, n_print
+
+
+def with_overrides(decks: Deck | DeckBatch | Sequence[Deck], *, dt=None, t_stop=None,
+                   print_period=None) -> DeckBatch:
+    """The decks as a batch with the run options applied, validated again."""
+    batch = as_batch(decks)
+    overrides = (("calc_period", dt), ("stop_time", t_stop), ("print_period", print_period))
+    if all(value is None for _, value in overrides):
+        return batch
+    values = batch.as_array().copy()
+    for name, value in overrides:
+        if value is not None:
+            values[INDEX[name]] = value
+    return DeckBatch(values, batch.identification)
+
+
+def simulate(decks: Deck | DeckBatch | Sequence[Deck], *, dt: float | None = None,
+             t_stop: float | None = None, print_period: float | None = None,
+             mode: str = DEFAULT_MODE, method: str = "ctvdyn", record: str = "print") -> SideImpactResult:
+    """Run the side-impact program on one deck or a batch.
+
+    Parameters
+    ----------
+    decks : Deck, DeckBatch or sequence of Deck
+        The scenarios.
+    dt, t_stop, print_period : float, optional
+        Calculation period, stop time and print period [s], overriding deck
+        lines 2, 1 and 3 of every scenario.
+    mode : str
+        ``"as_run"`` (the 1969 program) or ``"as_documented"`` (the report's
+        text); see `modes`.
+    method : str
+        ``"ctvdyn"``, the report's integration scheme.
+    record : str
+        ``"print"`` (print-period rows and event lines), ``"steps"`` (every
+        step) or ``"summary"`` (events and peaks only).
+
+    Returns
+    -------
+    SideImpactResult
+
+    Raises
+    ------
+    DeckError
+        An override makes a deck invalid.
+    ValueError
+        An unknown mode, method or record option.
+    """
+    if method not in METHODS:
+        raise ValueError(f"method = {method!r} is unknown; valid: {', '.join(METHODS)}")
+    batch = with_overrides(decks, dt=dt, t_stop=t_stop, print_period=print_period)
+    values = batch.as_array()
+    model = SideImpactModel(values, mode)
+    n_steps, n_print = step_counts(values)
+    step_dt = values[INDEX["calc_period"]]
+    monitor = Monitor(step_dt, n_steps, n_print, record)
+    S, V = model.initial_state()
+    A = np.zeros_like(S)
+    scratch = np.empty((3, *S.shape))
+    memory = model.initial_memory()
+    # t = 0 (Z9 = 0): CTVDYN only takes cosines; CTFORC and CTDVOU run.
+    F, memory, diag = model.forces(S, V, memory)
+    monitor.observe(0, S, V, A, memory, diag)
+    uniform = bool((n_steps == n_steps[0]).all())
+    for k in range(1, int(n_steps.max()) + 1):
+        h = step_dt if uniform else np.where(k <= n_steps, step_dt, 0.0)
+        ctvdyn_step(S, V, A, F, model.mass, h, scratch=scratch)  # CTDV03 240
+        F, memory, diag = model.forces(S, V, memory)  # CTDV03 250-260
+        monitor.observe(k, S, V, A, memory, diag)  # CTDV03 270
+    return monitor.result(batch, mode, method, (S, V))
+
+
+def single_loop(decks: Sequence[Deck], **options) -> list[SideImpactResult]:
+    """Run decks one at a time (a batch of one each): the baseline batches are measured against."""
+    return [simulate(deck, **options) for deck in decks]
+

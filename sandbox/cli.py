@@ -1,0 +1,113 @@
+"""The ``crash-sandbox`` command line.
+
+Every invalid input ends the run before anything is written, with a
+one-line message on stderr and exit status 2; no traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from reference.side_impact import APPENDIX_A, MODES, DeckError, simulate
+from reference.side_impact.deck import field_table
+from reference.side_impact.modes import DEFAULT_MODE
+from reference.side_impact.printout import report_text
+from sandbox.io import InputError, check_outputs, load_deck, side_csv, side_json, write_atomic
+
+EXIT_INPUT = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors: ``crash-sandbox side: error: ...``, exit 2."""
+
+    def error(self, message: str):
+        self.exit(EXIT_INPUT, f"{self.prog}: error: {message}\n")
+
+
+SIDE_HELP = """\
+Run the side-impact program of Part III (CTDV) on a deck and print the
+report's tables.  With no DECK it runs Appendix A.
+
+DECK is a TOML file of name = value pairs (*.toml; fields not given keep
+their Appendix A value) or the report's data file CTDVF1 (any other name:
+one value per line in line order 1-32, optionally followed by the four
+identification numbers).  --set changes a value by line number or by name,
+as program CTDV04 did: --set 32=4000 and --set restraint_force_limit=4000
+are the same.
+"""
+
+
+def _side_parser(sub) -> None:
+    p = sub.add_parser(
+        "side", help="side impact (Part III, Appendix A by default)", description=SIDE_HELP,
+        epilog="deck fields (report units):\n" + field_table(),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("deck", nargs="?", metavar="DECK", help="deck file (TOML or CTDVF1); default Appendix A")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="change a deck value; KEY is a line number 1-32 or a name (repeatable)")
+    p.add_argument("--mode", choices=tuple(MODES), default=DEFAULT_MODE,
+                   help="as_run: the 1969 program, quirks included (default); "
+                        "as_documented: the report's text (crush force <= min(G1, G2))")
+    p.add_argument("--dt", metavar="S", help="calculation period [s] (deck line 2)")
+    p.add_argument("--stop", metavar="S", help="stop time [s] (deck line 1)")
+    p.add_argument("--print-period", metavar="S", help="print period [s] (deck line 3)")
+    p.add_argument("--csv", metavar="FILE", help="write the print rows and event rows as CSV")
+    p.add_argument("--json", metavar="FILE", help="write the summary (peaks, events, deck) as JSON")
+    p.add_argument("--quiet", action="store_true", help="do not print the report's tables")
+    p.set_defaults(run=_run_side)
+
+
+def _changes(args) -> dict[str, str]:
+    changes = {}
+    for item in args.set:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise InputError(f"--set {item!r}: expected KEY=VALUE, with KEY a line number 1-32 or a name")
+        changes[key.strip()] = value.strip()
+    for name, value in (("calc_period", args.dt), ("stop_time", args.stop),
+                        ("print_period", args.print_period)):
+        if value is not None:
+            changes[name] = value
+    return changes
+
+
+def _run_side(args) -> int:
+    deck = load_deck(args.deck) if args.deck else APPENDIX_A
+    deck = deck.with_changes(_changes(args))
+    check_outputs([("--csv", args.csv, "csv"), ("--json", args.json, "json")],
+                  inputs=[args.deck] if args.deck else [])
+    result = simulate(deck, mode=args.mode)
+    if not args.quiet:
+        sys.stdout.write(report_text(result))
+    if args.csv:
+        write_atomic(args.csv, side_csv(result))
+    if args.json:
+        write_atomic(args.json, side_json(result))
+    return 0 if result.status[0] == 0 else 1
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="crash-sandbox",
+        description="The three programs of CAL report YB-2684-V-5 (1969) as a 2-D crash sandbox.",
+    )
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
+                                parser_class=_Parser)
+    _side_parser(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line; returns the exit status."""
+    args = build_parser().parse_args(argv)
+    try:
+        return args.run(args)
+    except (DeckError, InputError) as exc:
+        sys.stderr.write(f"crash-sandbox {args.command}: error: {exc}\n")
+        return EXIT_INPUT
+
+
+if __name__ == "__main__":
+    sys.exit(main())

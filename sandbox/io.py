@@ -1,0 +1,148 @@
+"""Files at the edge: decks in, results out.
+
+Decks load from TOML (``*.toml``, fields by name) or from the report's own
+data-file layout (any other name: CTDVF1, one value per line).  Results are
+written atomically (a temporary file in the same folder, then a rename), and
+an existing file is only replaced by output of its own kind: a CSV by a CSV,
+a GIF by a GIF.  Every problem raises `InputError` or `DeckError` with a
+one-line message; the command line turns either into exit status 2.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import tempfile
+from collections.abc import Iterable
+from pathlib import Path
+
+from reference.side_impact.deck import Deck, DeckError
+from reference.side_impact.printout import TABLE_COLUMNS, table_columns
+from reference.side_impact.result import SideImpactResult
+
+FORMAT_TAG = "crash-sandbox"
+"""Key that marks a JSON file as written by this program."""
+
+
+class InputError(ValueError):
+    """A problem with a file or an option; the message is one line."""
+
+
+def load_deck(path: str | os.PathLike) -> Deck:
+    """A side-impact deck from a TOML file or a CTDVF1 data file."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError(f"deck file {path} does not exist") from None
+    except IsADirectoryError:
+        raise InputError(f"deck file {path} is a folder, not a file") from None
+    except UnicodeDecodeError:
+        raise DeckError(f"deck file {path} is not a text file") from None
+    except OSError as exc:
+        raise InputError(f"deck file {path} cannot be read: {exc.strerror}") from None
+    if path.suffix.lower() == ".toml":
+        return Deck.from_toml(text, source=str(path))
+    return Deck.from_ctdvf1(text, source=str(path))
+
+
+def sniff_kind(path: Path) -> str | None:
+    """What an existing file holds: csv, json, gif, png, text, other, or None if empty."""
+    head = path.read_bytes()[:65536]
+    if not head:
+        return None
+    if head.startswith(b"GIF8"):
+        return "gif"
+    if head.startswith(b"\x89PNG"):
+        return "png"
+    try:
+        text = head.decode("utf-8")
+    except UnicodeDecodeError:
+        return "other"
+    if text.lstrip().startswith("{"):
+        try:
+            if FORMAT_TAG in json.loads(path.read_text(encoding="utf-8")):
+                return "json"
+        except (json.JSONDecodeError, UnicodeDecodeError, TypeError):
+            pass
+        return "other"
+    first = text.splitlines()[0] if text.splitlines() else ""
+    if "," in first and first.replace("_", "").replace(",", "").isalnum():
+        return "csv"
+    return "text"
+
+
+def check_outputs(outputs: Iterable[tuple[str, str | os.PathLike | None, str]],
+                  inputs: Iterable[str | os.PathLike] = ()) -> None:
+    """Refuse, before anything runs, outputs that could not be written or would destroy data.
+
+    Parameters
+    ----------
+    outputs : iterable of (option, path or None, kind)
+        For example ``("--csv", "out.csv", "csv")``; None paths are skipped.
+    inputs : iterable of paths
+        Files the run reads, which no output may replace.
+    """
+    seen: dict[Path, str] = {}
+    protected = {Path(p).resolve() for p in inputs}
+    for option, path, kind in outputs:
+        if path is None:
+            continue
+        target = Path(path)
+        resolved = target.resolve()
+        if resolved in seen:
+            raise InputError(f"{option} {target}: the same file is also given to {seen[resolved]}")
+        seen[resolved] = option
+        if resolved in protected:
+            raise InputError(f"{option} {target}: that is an input of this run; choose another file")
+        parent = resolved.parent
+        if not parent.is_dir():
+            raise InputError(f"{option} {target}: folder {parent} does not exist")
+        if not os.access(parent, os.W_OK):
+            raise InputError(f"{option} {target}: folder {parent} is not writable")
+        if target.is_dir():
+            raise InputError(f"{option} {target}: is a folder, not a file")
+        if target.exists():
+            found = sniff_kind(target)
+            if found is not None and found != kind:
+                raise InputError(
+                    f"{option} {target}: refusing to overwrite a file that holds {found}, "
+                    f"not {kind} output; choose another name or remove it"
+                )
+
+
+def write_atomic(path: str | os.PathLike, data: bytes | str) -> None:
+    """Write `data` to `path` all at once: a temporary file, then an atomic rename."""
+    path = Path(path)
+    payload = data.encode("utf-8") if isinstance(data, str) else data
+    fd, tmp = tempfile.mkstemp(dir=path.resolve().parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(payload)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def side_csv(result: SideImpactResult, i: int = 0) -> str:
+    """Scenario i's rows as CSV: `TABLE_COLUMNS`, unrounded, in the report's units."""
+    cols = table_columns(result, i)
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(TABLE_COLUMNS)
+    for r in range(len(cols["time_s"])):
+        writer.writerow([cols[name][r] if name == "event" else repr(float(cols[name][r]))
+                         for name in TABLE_COLUMNS])
+    return out.getvalue()
+
+
+def side_json(result: SideImpactResult, i: int = 0) -> str:
+    """Scenario i's summary as JSON text."""
+    data = {FORMAT_TAG: "side-impact summary", **result.summary_dict(i)}
+    return json.dumps(data, indent=2, allow_nan=False) + "\n"
