@@ -200,7 +200,7 @@ def tire_force(v_lateral, v_forward_abs, k4, g4):
     """
     rolling = v_forward_abs != 0  # CTFORC 760
     slip = v_lateral / np.where(rolling, v_forward_abs, 1.0)  # CTFORC 790
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
         linear = rolling & (np.abs(slip) < g4 / k4)  # CTFORC 800, D(4) = G(4)/K(4)
     force = np.where(linear, k4 * slip, g4 * np.sign(v_lateral))  # CTFORC 770, 810
     return np.where(k4 > 0, -force, 0.0)  # CTFORC 820: F3 = F3 - B

@@ -181,6 +181,7 @@ class SideImpactModel:
         reach = gap / cos_rel  # CTFORC 180
         pen = self.e + reach  # CTFORC 190
         in_contact = pen > 0  # CTFORC 210
+        contact = events.contact_condition(pen, memory.pen_max)  # CTFORC 210-330
         crush_force, pen_max, f1, f2 = laws.crush_force(
             pen, memory.pen_max, memory.struck_crush, memory.striking_crush, self.crush)
         # Side deformation along vehicle 1's x axis (Sec. 3.4).
@@ -214,7 +215,6 @@ class SideImpactModel:
         F[Y, OCCUPANT] = by * cos1 + bx * sin1  # CT0CC 300
         outside = laws.outside_compartment(dx, dy, *self.walls)
         memory = Memory(pen_max, f1, f2, side_max, side_min, restraint)
-        contact = events.contact_condition(pen, memory.pen_max)
         diagnostics = Diagnostics(cos1, sin1, pen, crush_force, d, side_force, tire_front,
                                   tire_rear, dx, dy, bx, by, contact, outside)
         return F, memory, diagnostics
