@@ -9,7 +9,7 @@
 from reference.side_impact.deck import APPENDIX_A, FIELDS, NAMES, Deck, DeckBatch, DeckError
 from reference.side_impact.modes import MODES
 from reference.side_impact.result import SideImpactResult
-from reference.side_impact.simulate import simulate
+from reference.side_impact.runner import simulate
 
 __all__ = ["APPENDIX_A", "FIELDS", "NAMES", "MODES", "Deck", "DeckBatch", "DeckError",
            "SideImpactResult", "simulate"]

@@ -61,12 +61,19 @@ def contact_condition(pen, pen_max_before):
     pen_max_before : ndarray
         Largest penetration before this step [in] (D5 on entry).
     """
-    cond = np.where(pen > pen_max_before, LOADING,
-                    np.where(pen == pen_max_before, HOLDING, UNLOADING))
-    return np.where(pen > 0, cond, APART).astype(np.int8)
+    cond = (pen <= pen_max_before).astype(np.int8)  # LOADING 0, HOLDING 1 ...
+    cond += pen < pen_max_before  # ... UNLOADING 2
+    np.copyto(cond, APART, where=pen <= 0)
+    return cond
+
+
+_NEXT_FLAT = _NEXT.ravel()
+_EVENT_FLAT = _EVENT.ravel()
+_WIDTH = _NEXT.shape[1]
 
 
 def vehicle_transition(state, condition, t):
     """New O5 state and the vehicle event (0, D, S or R) of a step at time `t` [s]."""
-    column = np.where((condition == APART) & (t < SEPARATION_MIN_TIME), APART_EARLY, condition)
-    return _NEXT[state, column], _EVENT[state, column]
+    early = (condition == APART) & (t < SEPARATION_MIN_TIME)
+    cell = state * _WIDTH + condition + early.astype(np.int8)  # APART_EARLY = APART + 1
+    return np.take(_NEXT_FLAT, cell), np.take(_EVENT_FLAT, cell)

@@ -19,31 +19,35 @@ from __future__ import annotations
 
 import numpy as np
 
+N_COORDS = 8
+"""Coordinates integrated: X, Y of the three bodies and the two cars' yaw.  The
+occupant's yaw has no inertia (M(3,3) = 0, CTVDYN 180 skips it); it is the
+last of the 3 x 3 coordinates, so the other eight are one contiguous block."""
+
 
 def ctvdyn_step(S, V, A, F, M, dt, *, scratch):
     """Advance positions, velocities and accelerations in place by one step.
 
     Parameters
     ----------
-    S, V, A : ndarray, shape (3, 3, N)
-        Positions, velocities, accelerations (updated in place).
-    F : ndarray, shape (3, 3, N)
-        Forces of the previous step [lb, lb-in].
-    M : ndarray, shape (3, 3, N)
-        Masses and moments of inertia; inf for a coordinate not integrated
-        (the occupant's yaw, M(3,3) = 0 in the listing).
+    S, V, A, F : ndarray, shape (3, 3, N)
+        Positions, velocities and accelerations (updated in place), and the
+        forces of the previous step [lb, lb-in] (model.forces).
+    M : ndarray, shape (8, N)
+        Mass or moment of inertia of the first `N_COORDS` coordinates.
     dt : ndarray, shape (N,)
         Calculation period per scenario [s] (T2); 0 freezes a scenario.
-    scratch : ndarray, shape (3, 3, 3, N)
+    scratch : ndarray, shape (3, 8, N)
         Work space, so that a step allocates nothing.
     """
+    s, v, a, f = (x.reshape(9, -1)[:N_COORDS] for x in (S, V, A, F))
     a_new, dv, ds = scratch
-    np.divide(F, M, out=a_new)  # CTVDYN 190: V6 = F/M
-    np.add(a_new, A, out=dv)
+    np.divide(f, M, out=a_new)  # CTVDYN 190: V6 = F/M
+    np.add(a_new, a, out=dv)
     dv *= dt / 2  # CTVDYN 150, 200: B = (V6 + A) * T2/2
     np.multiply(dv, 0.5, out=ds)
-    ds += V
+    ds += v
     ds *= dt
-    S += ds  # CTVDYN 210: S = S + (V + 0.5 * B) * T2
-    V += dv  # CTVDYN 220
-    A[...] = a_new  # CTVDYN 240
+    s += ds  # CTVDYN 210: S = S + (V + 0.5 * B) * T2
+    v += dv  # CTVDYN 220
+    a[...] = a_new  # CTVDYN 240

@@ -24,6 +24,25 @@ BRANCH_EQUAL_LIMITS = 3
 """K1 = 3 (CTDVIN 580): G1 = G2, both crush in proportion past the limit."""
 
 
+class Spring(NamedTuple):
+    """A force-deflection characteristic linear up to a limit (Figs. III-4 to III-7), (N,) each."""
+
+    k: np.ndarray
+    """Slope K(J) [lb/in, or lb/rad for the tires]."""
+    g: np.ndarray
+    """Force limit G(J) [lb]."""
+    h: np.ndarray
+    """Break point D(J) = G(J)/K(J), where the limit is reached (CTDVIN 640); inf if K = 0."""
+
+    @classmethod
+    def of(cls, k, g) -> Spring:
+        """The characteristic of slope `k` and limit `g`."""
+        k = np.asarray(k, dtype=np.float64)
+        g = np.asarray(g, dtype=np.float64)
+        with np.errstate(divide="ignore", over="ignore"):
+            return cls(k, g, np.where(k > 0, g / np.where(k > 0, k, 1.0), np.inf))
+
+
 class CrushParameters(NamedTuple):
     """Constants of the crush law for each scenario (CTDVIN 480-650), shape (N,)."""
 
@@ -37,6 +56,10 @@ class CrushParameters(NamedTuple):
     """D(5) = G(5) / K(5), total penetration at the break point [in]; inf: never."""
     branch: np.ndarray
     """K1: which limit prevails (BRANCH_* constants)."""
+    striking_limits: np.ndarray
+    """branch == BRANCH_STRIKING_LIMITS (bool)."""
+    struck_limits: np.ndarray
+    """branch == BRANCH_STRUCK_LIMITS (bool)."""
     struck_cap: np.ndarray
     """D(1), the struck car's crush while the striking front limits the force [in]."""
     striking_cap: np.ndarray
@@ -84,6 +107,8 @@ def crush_parameters(k1, g1, k2, g2, *, as_run: bool) -> CrushParameters:
         limit=limit,
         pen_break=np.where(limit > 0, limit / k_series, np.inf),  # CTDVIN 640; CTFORC 380
         branch=branch,
+        striking_limits=branch == BRANCH_STRIKING_LIMITS,
+        struck_limits=struck_limits,
         struck_cap=lower / k1,  # CTDVIN 550, 640: D(1) = G2/k1 where it is used (K1 = 1)
         striking_cap=lower / k2,  # CTDVIN 600, 640: D(2) = G1/k2 where it is used (K1 = 2)
     )
@@ -119,13 +144,16 @@ def crush_force(pen, pen_max, struck_crush, striking_crush, params: CrushParamet
     """
     loading = pen > pen_max  # CTFORC 280
     capped = pen >= params.pen_break  # CTFORC 370-380
-    f1_linear = params.k_split * pen  # CTFORC 470
-    f1_capped = np.where(params.branch == BRANCH_STRIKING_LIMITS, params.struck_cap,  # 410
-                         np.where(params.branch == BRANCH_STRUCK_LIMITS,
-                                  pen - params.striking_cap, f1_linear))  # 430-440
-    f1 = np.where(capped, f1_capped, f1_linear)
-    f2 = np.where(capped & (params.branch == BRANCH_STRUCK_LIMITS), params.striking_cap, pen - f1)  # 480
-    force = np.where(capped, params.limit, params.k_series * pen)  # CTFORC 390, 460
+    f1 = params.k_split * pen  # CTFORC 470
+    force = params.k_series * pen  # CTFORC 460
+    if capped.any():
+        f1 = np.where(capped, np.where(params.striking_limits, params.struck_cap,  # 410
+                                       np.where(params.struck_limits,
+                                                pen - params.striking_cap, f1)), f1)  # 430-440
+        f2 = np.where(capped & params.struck_limits, params.striking_cap, pen - f1)  # 430, 480
+        force = np.where(capped, params.limit, force)  # CTFORC 390
+    else:
+        f2 = pen - f1  # CTFORC 480
     return (
         np.where(loading, force, 0.0),  # CTFORC 290
         np.where(loading, pen, pen_max),  # CTFORC 340
@@ -134,7 +162,7 @@ def crush_force(pen, pen_max, struck_crush, striking_crush, params: CrushParamet
     )
 
 
-def side_force(d, d_max, d_min, k3, g3, in_contact):
+def side_force(d, d_max, d_min, spring: Spring, in_contact):
     """Side (tangential friction) force between the cars (Sec. 3.4, Fig. III-5).
 
     Parameters
@@ -143,8 +171,8 @@ def side_force(d, d_max, d_min, k3, g3, in_contact):
         Side deformation along vehicle 1's x axis [in] (CTFORC 500, D).
     d_max, d_min : ndarray
         Largest and smallest side deformation so far [in] (D6, D7): memory.
-    k3, g3 : ndarray
-        Side stiffness [lb/in] and force limit [lb] (lines 24-25).
+    spring : Spring
+        Side stiffness k3 [lb/in] and force limit G3 [lb] (lines 24-25).
     in_contact : ndarray of bool
         Total penetration > 0; without contact the law is not evaluated
         (CTFORC 210-260) and its memory is kept.
@@ -164,8 +192,8 @@ def side_force(d, d_max, d_min, k3, g3, in_contact):
     """
     forward = in_contact & (d >= d_max)  # CTFORC 510
     rearward = in_contact & ~forward & (d <= d_min)  # CTFORC 520
-    elastic = np.abs(d) < g3 / k3  # CTFORC 580, D(3) = G(3)/K(3)
-    force = np.where(elastic, -k3 * d, -np.sign(d) * g3)  # CTFORC 590, 610
+    elastic = np.abs(d) < spring.h  # CTFORC 580
+    force = np.where(elastic, -spring.k * d, -np.sign(d) * spring.g)  # CTFORC 590, 610
     return (
         np.where(forward | rearward, force, 0.0),  # CTFORC 530
         np.where(forward, d, d_max),  # CTFORC 550
@@ -173,7 +201,7 @@ def side_force(d, d_max, d_min, k3, g3, in_contact):
     )
 
 
-def tire_force(v_lateral, v_forward_abs, k4, g4):
+def tire_force(v_lateral, v_forward_abs, spring: Spring):
     """Lateral force of one lumped axle of vehicle 1 (Sec. 3.5, Fig. III-6c).
 
     Parameters
@@ -182,10 +210,9 @@ def tire_force(v_lateral, v_forward_abs, k4, g4):
         Side velocity of the axle in vehicle 1's y direction [in/s] (B, CTFORC 740).
     v_forward_abs : ndarray
         |v_x| of vehicle 1's CG [in/s] (X1, CTFORC 700).
-    k4 : ndarray
-        Cornering stiffness [lb/rad] (line 26 times 57.3, CTDVIN 480); 0: no tires.
-    g4 : ndarray
-        Force limit [lb] (line 27).
+    spring : Spring
+        Cornering stiffness k4 [lb/rad] (line 26 times 57.3, CTDVIN 480; 0: no
+        tires) and force limit G4 [lb] (line 27).
 
     Returns
     -------
@@ -200,13 +227,12 @@ def tire_force(v_lateral, v_forward_abs, k4, g4):
     """
     rolling = v_forward_abs != 0  # CTFORC 760
     slip = v_lateral / np.where(rolling, v_forward_abs, 1.0)  # CTFORC 790
-    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
-        linear = rolling & (np.abs(slip) < g4 / k4)  # CTFORC 800, D(4) = G(4)/K(4)
-    force = np.where(linear, k4 * slip, g4 * np.sign(v_lateral))  # CTFORC 770, 810
-    return np.where(k4 > 0, -force, 0.0)  # CTFORC 820: F3 = F3 - B
+    linear = rolling & (np.abs(slip) < spring.h)  # CTFORC 800
+    force = -np.where(linear, spring.k * slip, spring.g * np.sign(v_lateral))  # CTFORC 770-820
+    return force if spring.k.all() else np.where(spring.k > 0, force, 0.0)  # CTFORC 690
 
 
-def restraint_force_as_run(dx, dy, k5, g5, peak):
+def restraint_force_as_run(dx, dy, spring: Spring, peak):
     """Occupant restraint force, as program CT0CC computed it (Sec. 3.6).
 
     Parameters
@@ -214,8 +240,8 @@ def restraint_force_as_run(dx, dy, k5, g5, peak):
     dx, dy : ndarray
         Occupant displacement from its initial position in vehicle 1's
         frame [in] (S1, S2, CT0CC 200-210).
-    k5, g5 : ndarray
-        Restraint stiffness [lb/in] and force limit [lb] (lines 9, 32).
+    spring : Spring
+        Restraint stiffness k5 [lb/in] and force limit G5 [lb] (lines 9, 32).
     peak : ndarray
         Memory: 0 while elastic; after the first yield the largest squared
         displacement so far [in^2] (CT0CC keeps it as D9 = -peak).
@@ -237,23 +263,25 @@ def restraint_force_as_run(dx, dy, k5, g5, peak):
     """
     r2 = dx * dx + dy * dy  # CT0CC 220
     yielded = peak > 0
-    elastic = ~yielded & (r2 <= (g5 / k5) ** 2)  # CT0CC 140, 230
+    elastic = ~yielded & (r2 <= spring.h ** 2)  # CT0CC 140, 230
+    if elastic.all():
+        return -spring.k * dx, -spring.k * dy, peak  # CT0CC 270-280
     slack = yielded & (r2 <= peak)  # CT0CC 240
     with np.errstate(divide="ignore"):
-        k = np.where(elastic, k5, g5 / np.sqrt(r2))  # CT0CC 260
+        k = np.where(elastic, spring.k, spring.g / np.sqrt(r2))  # CT0CC 260
     k = np.where(slack, 0.0, k)
     return -k * dx, -k * dy, np.where(elastic | slack, peak, r2)  # CT0CC 250, 270-280
 
 
-def restraint_force_elastic_plastic(dx, dy, k5, g5, set_in):
+def restraint_force_elastic_plastic(dx, dy, spring: Spring, set_in):
     """Occupant restraint force, elastic-perfectly-plastic (Sec. 3.6, Fig. III-7).
 
     Parameters
     ----------
     dx, dy : ndarray
         Occupant displacement from its initial position in vehicle 1's frame [in].
-    k5, g5 : ndarray
-        Restraint stiffness [lb/in] and force limit [lb] (lines 9, 32).
+    spring : Spring
+        Restraint stiffness k5 [lb/in] and force limit G5 [lb] (lines 9, 32).
     set_in : ndarray
         Memory: permanent set of the restraint [in], 0 at the start.
 
@@ -273,8 +301,8 @@ def restraint_force_elastic_plastic(dx, dy, k5, g5, set_in):
     pulls only (a belt cannot push), as the springs of Part II do.
     """
     r = np.sqrt(dx * dx + dy * dy)
-    set_in = np.maximum(set_in, r - g5 / k5)
-    magnitude = np.clip(k5 * (r - set_in), 0.0, g5)
+    set_in = np.maximum(set_in, r - spring.h)
+    magnitude = np.clip(spring.k * (r - set_in), 0.0, spring.g)
     with np.errstate(divide="ignore", invalid="ignore"):
         scale = np.where(r > 0, magnitude / r, 0.0)
     return -scale * dx, -scale * dy, set_in

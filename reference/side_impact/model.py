@@ -104,12 +104,11 @@ class SideImpactModel:
         self.p = v["strike_point_x"]  # P
         self.x30 = v["occupant_x"]  # X3, CTDVIN 320
         self.y30 = v["occupant_y"]  # Y3, CTDVIN 330
-        self.k5 = v["restraint_stiffness"]  # K9
-        self.g5 = v["restraint_force_limit"]  # G9
-        self.k3 = v["side_stiffness"]
-        self.g3 = v["side_force_limit"]
-        self.k4 = units.lb_per_rad_from_lb_per_deg(v["tire_stiffness"])  # CTDVIN 480
-        self.g4 = v["tire_force_limit"]
+        self.restraint = laws.Spring.of(v["restraint_stiffness"], v["restraint_force_limit"])  # K9, G9
+        self.side = laws.Spring.of(v["side_stiffness"], v["side_force_limit"])  # K(3), G(3)
+        self.tires = laws.Spring.of(units.lb_per_rad_from_lb_per_deg(v["tire_stiffness"]),  # 480
+                                    v["tire_force_limit"])  # K(4), G(4)
+        self.axle_arms = np.stack([self.a, -self.b])  # B(1), B(2)
         self.walls = tuple(v[f"compartment_{s}"] for s in ("rear", "front", "left", "right"))
         self.crush = laws.crush_parameters(
             v["struck_crush_stiffness"], v["struck_crush_limit"],
@@ -118,12 +117,11 @@ class SideImpactModel:
         )
         masses = units.mass_from_weight(
             np.stack([v["struck_weight"], v["striking_weight"], v["occupant_weight"]]))  # 270
-        self.mass = np.empty((3, 3, self.n))
-        self.mass[X] = masses  # CTDVIN 220-280: M(1,k) = M(2,k)
-        self.mass[Y] = masses
-        self.mass[YAW, STRUCK] = v["struck_yaw_inertia"]  # M(3,1)
-        self.mass[YAW, STRIKING] = v["striking_yaw_inertia"]  # M(3,2)
-        self.mass[YAW, OCCUPANT] = np.inf  # M(3,3) = 0: CTVDYN 180 skips the occupant's yaw
+        # M(J,K) of the integrated coordinates (integrator.N_COORDS); M(3,3) = 0 is left out.
+        self.mass = np.concatenate([
+            masses, masses,  # CTDVIN 220-280: M(1,k) = M(2,k)
+            [v["struck_yaw_inertia"], v["striking_yaw_inertia"]],  # M(3,1), M(3,2)
+        ])
 
     def initial_state(self) -> tuple[np.ndarray, np.ndarray]:
         """Positions S and velocities V at t = 0, each (3, 3, N) (CTDVIN 300-430, Fig. III-1).
@@ -154,7 +152,8 @@ class SideImpactModel:
         zero = np.zeros(self.n)
         return Memory(zero, zero, zero, zero, zero, zero)
 
-    def forces(self, S: np.ndarray, V: np.ndarray, memory: Memory) -> tuple[np.ndarray, Memory, Diagnostics]:
+    def forces(self, S: np.ndarray, V: np.ndarray, memory: Memory, *,
+               out: np.ndarray) -> tuple[Memory, Diagnostics]:
         """Generalised forces on the three bodies (CTFORC 140-870, CT0CC 160-360).
 
         Parameters
@@ -162,17 +161,19 @@ class SideImpactModel:
         S, V : ndarray, shape (3, 3, N)
             Positions and velocities (space frame).
         memory : Memory
+        out : ndarray, shape (3, 3, N)
+            Receives the forces [lb] and moments [lb-in] on each body
+            (F(J,K) of the listing); out[YAW, OCCUPANT] = 0.
 
         Returns
         -------
-        F : ndarray, shape (3, 3, N)
-            Forces [lb] and moments [lb-in] on each body; F[YAW, OCCUPANT] = 0.
         memory : Memory
             The laws' memory after this evaluation.
         diagnostics : Diagnostics
         """
-        cos1, sin1 = np.cos(S[YAW, STRUCK]), np.sin(S[YAW, STRUCK])  # CTVDYN 280-290
-        cos2, sin2 = np.cos(S[YAW, STRIKING]), np.sin(S[YAW, STRIKING])
+        cos, sin = np.cos(S[YAW, :OCCUPANT]), np.sin(S[YAW, :OCCUPANT])  # CTVDYN 270-300
+        cos1, cos2 = cos
+        sin1, sin2 = sin
         # Crush: total penetration along vehicle 2's axis (Sec. 3.3).
         x1 = S[X, STRIKING] - S[X, STRUCK]  # CTFORC 140
         y1 = S[Y, STRIKING] - S[Y, STRUCK]  # CTFORC 150
@@ -187,8 +188,9 @@ class SideImpactModel:
         # Side deformation along vehicle 1's x axis (Sec. 3.4).
         d = x1 * cos1 + y1 * sin1 - reach * (sin2 * cos1 - cos2 * sin1) - self.p  # CTFORC 490-500
         side_force, side_max, side_min = laws.side_force(
-            d, memory.side_max, memory.side_min, self.k3, self.g3, in_contact)
-        F = np.zeros((3, 3, self.n))
+            d, memory.side_max, memory.side_min, self.side, in_contact)
+        F = out
+        F[YAW, OCCUPANT] = 0.0
         F[X, STRIKING] = side_force * cos1 - crush_force * sin2  # CTFORC 620
         F[Y, STRIKING] = side_force * sin1 + crush_force * cos2  # CTFORC 630
         F[X, STRUCK] = -F[X, STRIKING]  # CTFORC 640
@@ -198,11 +200,11 @@ class SideImpactModel:
         # Tires of vehicle 1, lumped per axle (Sec. 3.5).
         v_forward = np.abs(V[X, STRUCK] * cos1 + V[Y, STRUCK] * sin1)  # CTFORC 700
         v_side = V[Y, STRUCK] * cos1 - V[X, STRUCK] * sin1  # CTFORC 710
-        yaw_rate = V[YAW, STRUCK]
-        tire_front = laws.tire_force(v_side + self.a * yaw_rate, v_forward, self.k4, self.g4)  # 740
-        tire_rear = laws.tire_force(v_side - self.b * yaw_rate, v_forward, self.k4, self.g4)
+        axles = laws.tire_force(v_side + self.axle_arms * V[YAW, STRUCK], v_forward, self.tires)  # 740
+        tire_front, tire_rear = axles
         tires = tire_front + tire_rear  # CTFORC 820: F3
-        F[YAW, STRUCK] += tire_front * self.a - tire_rear * self.b  # CTFORC 830
+        F[YAW, STRUCK] += tire_front * self.a  # CTFORC 830
+        F[YAW, STRUCK] += tire_rear * -self.b
         F[X, STRUCK] -= tires * sin1  # CTFORC 850
         F[Y, STRUCK] += tires * cos1  # CTFORC 860
         # Occupant restraint (Sec. 3.6).
@@ -210,11 +212,11 @@ class SideImpactModel:
         oy = S[Y, OCCUPANT] - S[Y, STRUCK]  # CT0CC 170
         dx = ox * cos1 + oy * sin1 - self.x30  # CT0CC 180, 200
         dy = oy * cos1 - ox * sin1 - self.y30  # CT0CC 190, 210
-        bx, by, restraint = self.laws.restraint_force(dx, dy, self.k5, self.g5, memory.restraint)
+        bx, by, restraint = self.laws.restraint_force(dx, dy, self.restraint, memory.restraint)
         F[X, OCCUPANT] = bx * cos1 - by * sin1  # CT0CC 290
         F[Y, OCCUPANT] = by * cos1 + bx * sin1  # CT0CC 300
         outside = laws.outside_compartment(dx, dy, *self.walls)
         memory = Memory(pen_max, f1, f2, side_max, side_min, restraint)
         diagnostics = Diagnostics(cos1, sin1, pen, crush_force, d, side_force, tire_front,
                                   tire_rear, dx, dy, bx, by, contact, outside)
-        return F, memory, diagnostics
+        return memory, diagnostics

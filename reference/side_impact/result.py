@@ -22,7 +22,7 @@ import numpy as np
 
 from reference import units
 from reference.side_impact import events
-from reference.side_impact.deck import Deck, DeckBatch
+from reference.side_impact.deck import Deck
 from reference.side_impact.model import OCCUPANT, STRIKING, STRUCK, X, Y, YAW, Diagnostics, Memory
 
 ROW_FIELDS: tuple[str, ...] = (
@@ -85,6 +85,22 @@ collision_time is the first D event, separation_time the first S (NaN if
 none)."""
 
 
+# Peaks kept during the run: (summary field, time field or None, squared?).
+# Magnitudes are kept squared and rooted once at the end.
+_PEAKS = (
+    ("occupant_peak_lateral", "occupant_peak_lateral_time", False),
+    ("occupant_peak", "occupant_peak_time", True),
+    ("occupant_max_excursion", None, True),
+    ("struck_peak_acc", None, True),
+    ("striking_peak_acc", None, True),
+    ("struck_max_pen", None, False),
+    ("striking_max_pen", None, False),
+    ("peak_crush_force", None, False),
+    ("peak_side_force", None, False),
+    ("peak_restraint_force", None, True),
+)
+
+
 class Monitor:
     """Events, recording and summary of N scenarios, fed one step at a time.
 
@@ -106,49 +122,76 @@ class Monitor:
         self.n = len(dt)
         self.dt = np.asarray(dt, dtype=np.float64)
         self.n_steps = np.asarray(n_steps)
+        self.last_step = int(self.n_steps.min())  # every scenario is active up to here
         self.grid_print = np.asarray(n_print)
-        self.n_print = np.ones_like(self.grid_print) if record == "steps" else self.grid_print
+        self.row_print = np.ones_like(self.grid_print) if record == "steps" else self.grid_print
         self.record = record
         self.vehicle_state = np.full(self.n, events.ENGAGED, dtype=np.int8)  # O5 = 1 (CTDVIN 840)
         self.occupant_flagged = np.zeros(self.n, dtype=bool)  # O4 = 1
         self._rows: list[tuple[np.ndarray, np.ndarray, int]] = []
         self._events: list[tuple[np.ndarray, np.ndarray, int]] = []
-        nan = np.full(self.n, np.nan)
-        self.summary = {name: (np.zeros(self.n) if unit != "s" else nan.copy())
-                        for name, unit in SUMMARY_FIELDS.items()}
-        self._grid_prev = np.full((2, self.n), -np.inf)  # the last two grid values
-        self._grid_max = np.full((2, self.n), -np.inf)  # largest grid value and its time
+        self._peak = {name: np.zeros(self.n) for name, _, _ in _PEAKS}
+        self._peak_time = {time: np.full(self.n, np.nan) for _, time, _ in _PEAKS if time}
+        self._grid_prev = np.full((2, self.n), -np.inf)  # the last two print-grid values
         self._grid_prev_t = np.zeros(self.n)
+        self._grid_max = np.full(self.n, -np.inf)  # largest print-grid value ...
+        self._grid_max_t = np.full(self.n, np.nan)  # ... and its time
+        self._first_peak = np.full(self.n, np.nan)
+        self._first_peak_t = np.full(self.n, np.nan)
+        self._all = np.ones(self.n, dtype=bool)
+        self._none = np.zeros(self.n, dtype=bool)
+
+    def _due(self, k: int, every: np.ndarray, active: np.ndarray | None) -> np.ndarray:
+        """Which scenarios print a line at step k."""
+        if active is None and (every == every[0]).all():
+            return self._all if k % int(every[0]) == 0 else self._none
+        due = k % every == 0
+        return due if active is None else due & active
 
     def observe(self, k: int, S, V, A, memory: Memory, diag: Diagnostics) -> None:
         """Take the state after step k (k = 0: the initial state) and what `forces` saw."""
-        active = k <= self.n_steps
-        all_active = bool(active.all())
+        active = None if k <= self.last_step else k <= self.n_steps
         t = k * self.dt
         # CT0CC 310-360, CTDVOU 230-270: OC once.
-        oc = diag.outside & ~self.occupant_flagged & active
+        oc = diag.outside & ~self.occupant_flagged
+        if active is not None:
+            oc &= active
         self.occupant_flagged |= oc
         # CTFORC 210-360, CTDVOU 280-380: D, S, R.
         state, vehicle_event = events.vehicle_transition(self.vehicle_state, diag.contact, t)
-        if not all_active:
+        if active is not None:
             state = np.where(active, state, self.vehicle_state)
             vehicle_event = np.where(active, vehicle_event, 0)
         self.vehicle_state = state
-        regular = active & (k % self.n_print == 0)
-        grid = active & (k % self.grid_print == 0)
         lines = [(oc, events.OC)]
-        lines += [(vehicle_event == code, code) for code in (events.D, events.S, events.R)]
+        if vehicle_event.any():
+            lines += [(vehicle_event == code, code) for code in (events.D, events.S, events.R)]
         for mask, code in lines:
             if mask.any():
                 sel = np.flatnonzero(mask)
                 self._events.append((sel, t[sel], code))
         if self.record != "summary":
             # CTDVOU prints OC, then the vehicle event, then the regular line.
-            for mask, code in (*lines, (regular, events.REGULAR)):
+            for mask, code in (*lines, (self._due(k, self.row_print, active), events.REGULAR)):
                 if mask.any():
                     sel = np.flatnonzero(mask)
                     self._rows.append((sel, self._snapshot(sel, t, S, V, A, memory, diag), code))
-        self._update_summary(t, A, memory, diag, None if all_active else active, grid)
+        occ_lat = np.abs(A[Y, OCCUPANT] * diag.cos1 - A[X, OCCUPANT] * diag.sin1)  # CTDVOU 800
+        self._update_peaks(t, active, {
+            "occupant_peak_lateral": occ_lat,
+            "occupant_peak": A[X, OCCUPANT] ** 2 + A[Y, OCCUPANT] ** 2,
+            "occupant_max_excursion": diag.occupant_dx ** 2 + diag.occupant_dy ** 2,
+            "struck_peak_acc": A[X, STRUCK] ** 2 + A[Y, STRUCK] ** 2,
+            "striking_peak_acc": A[X, STRIKING] ** 2 + A[Y, STRIKING] ** 2,
+            "struck_max_pen": memory.struck_crush,
+            "striking_max_pen": memory.striking_crush,
+            "peak_crush_force": diag.crush_force,
+            "peak_side_force": np.abs(diag.side_force),
+            "peak_restraint_force": diag.restraint_x ** 2 + diag.restraint_y ** 2,
+        })
+        grid = self._due(k, self.grid_print, active)
+        if grid.any():
+            self._update_first_peak(t, occ_lat, grid)
 
     def _snapshot(self, sel, t, S, V, A, memory: Memory, diag: Diagnostics) -> np.ndarray:
         n = self.n
@@ -163,70 +206,60 @@ class Monitor:
         ]
         return np.concatenate(parts).T
 
-    def _update_summary(self, t, A, memory: Memory, diag: Diagnostics, active, grid) -> None:
-        s = self.summary
-        occ_lat = np.abs(A[Y, OCCUPANT] * diag.cos1 - A[X, OCCUPANT] * diag.sin1)  # CTDVOU 800
-        occ = np.hypot(A[X, OCCUPANT], A[Y, OCCUPANT])
-        pairs = (
-            ("occupant_peak_lateral", occ_lat, "occupant_peak_lateral_time"),
-            ("occupant_peak", occ, "occupant_peak_time"),
-            ("occupant_max_excursion", np.hypot(diag.occupant_dx, diag.occupant_dy), None),
-            ("struck_peak_acc", np.hypot(A[X, STRUCK], A[Y, STRUCK]), None),
-            ("striking_peak_acc", np.hypot(A[X, STRIKING], A[Y, STRIKING]), None),
-            ("struck_max_pen", memory.struck_crush, None),
-            ("striking_max_pen", memory.striking_crush, None),
-            ("peak_crush_force", diag.crush_force, None),
-            ("peak_side_force", np.abs(diag.side_force), None),
-            ("peak_restraint_force", np.hypot(diag.restraint_x, diag.restraint_y), None),
-        )
-        for name, value, time_name in pairs:
-            better = value > s[name]
-            if active is not None:
-                better &= active
-            s[name] = np.where(better, value, s[name])
+    def _update_peaks(self, t, active, values: dict) -> None:
+        for name, time_name, _ in _PEAKS:
+            peak, value = self._peak[name], values[name]
             if time_name:
-                s[time_name] = np.where(better, t, s[time_name])
-        if grid.any():
-            self._update_first_peak(t, occ_lat, grid)
+                better = value > peak
+                if active is not None:
+                    better &= active
+                np.copyto(self._peak_time[time_name], t, where=better)
+                np.copyto(peak, value, where=better)
+            elif active is None:
+                np.maximum(peak, value, out=peak)
+            else:
+                np.copyto(peak, value, where=active & (value > peak))
 
     def _update_first_peak(self, t, value, grid) -> None:
         """First local maximum of the print-grid values: v[i-1] <= v[i] > v[i+1]."""
-        s = self.summary
         before, last = self._grid_prev
-        found = (grid & np.isnan(s["occupant_first_peak_lateral_time"])
-                 & (last >= before) & (last > value))
-        s["occupant_first_peak_lateral"] = np.where(found, last, s["occupant_first_peak_lateral"])
-        s["occupant_first_peak_lateral_time"] = np.where(
-            found, self._grid_prev_t, s["occupant_first_peak_lateral_time"])
-        higher = grid & (value > self._grid_max[0])
-        self._grid_max[0] = np.where(higher, value, self._grid_max[0])
-        self._grid_max[1] = np.where(higher, t, self._grid_max[1])
-        self._grid_prev[0] = np.where(grid, last, before)
-        self._grid_prev[1] = np.where(grid, value, last)
-        self._grid_prev_t = np.where(grid, t, self._grid_prev_t)
+        found = grid & np.isnan(self._first_peak_t) & (last >= before) & (last > value)
+        np.copyto(self._first_peak, last, where=found)
+        np.copyto(self._first_peak_t, self._grid_prev_t, where=found)
+        higher = grid & (value > self._grid_max)
+        np.copyto(self._grid_max, value, where=higher)
+        np.copyto(self._grid_max_t, t, where=higher)
+        np.copyto(before, last, where=grid)
+        np.copyto(last, value, where=grid)
+        np.copyto(self._grid_prev_t, t, where=grid)
 
-    def result(self, decks: DeckBatch, mode: str, method: str, final_state) -> SideImpactResult:
-        """Assemble the result after the last step."""
-        s = {name: value.copy() for name, value in self.summary.items()}
-        no_peak = np.isnan(s["occupant_first_peak_lateral_time"])
-        s["occupant_first_peak_lateral"] = np.where(no_peak, self._grid_max[0], s["occupant_first_peak_lateral"])
-        s["occupant_first_peak_lateral_time"] = np.where(no_peak, self._grid_max[1],
-                                                         s["occupant_first_peak_lateral_time"])
+    def summary(self) -> dict[str, np.ndarray]:
+        """`SUMMARY_FIELDS` after the last step (peaks rooted, events read)."""
+        s = {name: np.sqrt(self._peak[name]) if squared else self._peak[name].copy()
+             for name, _, squared in _PEAKS}
+        s.update({name: value.copy() for name, value in self._peak_time.items()})
+        none = np.isnan(self._first_peak_t)  # no local maximum: the largest grid value
+        s["occupant_first_peak_lateral"] = np.where(none, self._grid_max, self._first_peak)
+        s["occupant_first_peak_lateral_time"] = np.where(none, self._grid_max_t, self._first_peak_t)
         ev_sel, ev_t, ev_code = _concat(self._events, 1)
         for name, code in (("collision_time", events.D), ("separation_time", events.S)):
             first = np.full(self.n, np.nan)
             mask = ev_code == code
-            # events arrive in time order, so the first per scenario is the first seen
-            idx, pos = np.unique(ev_sel[mask], return_index=True)
+            idx, pos = np.unique(ev_sel[mask], return_index=True)  # events arrive in time order
             first[idx] = ev_t[mask][pos]
             s[name] = first
+        return {name: s[name] for name in SUMMARY_FIELDS}
+
+    def result(self, values: np.ndarray, identification: tuple, mode: str, method: str,
+               final_state) -> SideImpactResult:
+        """Assemble the result after the last step."""
+        ev_sel, ev_t, ev_code = _concat(self._events, 1)
         row_sel, rows, row_code = _concat(self._rows, len(ROW_FIELDS))
         S, V = final_state
         finite = np.isfinite(S).all(axis=(0, 1)) & np.isfinite(V).all(axis=(0, 1))
-        status = np.where(finite, 0, -1)
-        return SideImpactResult.assemble(decks.as_array(), decks.identification, mode, method,
-                                         self.record, row_sel, rows, row_code,
-                                         ev_sel, ev_t, ev_code, s, status)
+        return SideImpactResult.assemble(values, identification, mode, method, self.record,
+                                         row_sel, rows, row_code, ev_sel, ev_t, ev_code,
+                                         self.summary(), np.where(finite, 0, -1))
 
 
 def _concat(chunks, width):
@@ -297,6 +330,27 @@ class SideImpactResult:
             offsets=np.searchsorted(row_sel, np.arange(n + 1)),
             event_offsets=np.searchsorted(ev_sel, np.arange(n + 1)),
             event_time=ev_t, event_code=ev_code, summary=summary, status=status,
+        )
+
+    @classmethod
+    def concatenate(cls, parts: list[SideImpactResult]) -> SideImpactResult:
+        """One result of the scenarios of `parts`, in order (same mode, method, record)."""
+        first = parts[0]
+        row_base = np.cumsum([0] + [len(p.rows) for p in parts[:-1]])
+        ev_base = np.cumsum([0] + [len(p.event_time) for p in parts[:-1]])
+        return cls(
+            decks=np.concatenate([p.decks for p in parts], axis=1),
+            identification=first.identification, mode=first.mode, method=first.method,
+            record=first.record,
+            rows=np.concatenate([p.rows for p in parts]),
+            row_code=np.concatenate([p.row_code for p in parts]),
+            offsets=np.concatenate([[0]] + [p.offsets[1:] + b for p, b in zip(parts, row_base)]),
+            event_offsets=np.concatenate(
+                [[0]] + [p.event_offsets[1:] + b for p, b in zip(parts, ev_base)]),
+            event_time=np.concatenate([p.event_time for p in parts]),
+            event_code=np.concatenate([p.event_code for p in parts]),
+            summary={k: np.concatenate([p.summary[k] for p in parts]) for k in first.summary},
+            status=np.concatenate([p.status for p in parts]),
         )
 
     def __len__(self) -> int:

@@ -7,13 +7,15 @@ numpy pass, and scenario i of a batch is exactly the single run of deck i.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
 from reference.side_impact.deck import INDEX, Deck, DeckBatch, as_batch
 from reference.side_impact.integrator import ctvdyn_step
-from reference.side_impact.modes import DEFAULT_MODE
+from reference.side_impact.modes import DEFAULT_MODE, law_set
 from reference.side_impact.model import SideImpactModel
 from reference.side_impact.result import Monitor, SideImpactResult
 
@@ -51,9 +53,16 @@ def with_overrides(decks: Deck | DeckBatch | Sequence[Deck], *, dt=None, t_stop=
     return DeckBatch(values, batch.identification)
 
 
+CHUNK = 20000
+"""Scenarios per chunk of a large batch: small enough that a chunk's arrays stay
+in cache and on the allocator's heap, large enough to amortise Python's cost
+per numpy call (benchmarks/bench_side_batch.py)."""
+
+
 def simulate(decks: Deck | DeckBatch | Sequence[Deck], *, dt: float | None = None,
              t_stop: float | None = None, print_period: float | None = None,
-             mode: str = DEFAULT_MODE, method: str = "ctvdyn", record: str = "print") -> SideImpactResult:
+             mode: str = DEFAULT_MODE, method: str = "ctvdyn", record: str = "print",
+             workers: int | None = None) -> SideImpactResult:
     """Run the side-impact program on one deck or a batch.
 
     Parameters
@@ -71,6 +80,9 @@ def simulate(decks: Deck | DeckBatch | Sequence[Deck], *, dt: float | None = Non
     record : str
         ``"print"`` (print-period rows and event lines), ``"steps"`` (every
         step) or ``"summary"`` (events and peaks only).
+    workers : int, optional
+        Threads for a batch larger than `CHUNK` scenarios, run chunk by chunk
+        (numpy releases the GIL in its loops); default: the CPU count.
 
     Returns
     -------
@@ -85,26 +97,43 @@ def simulate(decks: Deck | DeckBatch | Sequence[Deck], *, dt: float | None = Non
     """
     if method not in METHODS:
         raise ValueError(f"method = {method!r} is unknown; valid: {', '.join(METHODS)}")
+    law_set(mode)
     batch = with_overrides(decks, dt=dt, t_stop=t_stop, print_period=print_period)
     values = batch.as_array()
+    n = values.shape[1]
+    chunks = [slice(i, min(i + CHUNK, n)) for i in range(0, n, CHUNK)]
+
+    def run(part: slice) -> SideImpactResult:
+        return _run(values[:, part], batch.identification, mode, method, record)
+
+    if len(chunks) == 1:
+        return run(chunks[0])
+    with ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1) as pool:
+        return SideImpactResult.concatenate(list(pool.map(run, chunks)))
+
+
+def _run(values: np.ndarray, identification: tuple, mode: str, method: str,
+         record: str) -> SideImpactResult:
+    """The CTDV03 loop over one chunk of validated deck values (32, n)."""
     model = SideImpactModel(values, mode)
     n_steps, n_print = step_counts(values)
     step_dt = values[INDEX["calc_period"]]
     monitor = Monitor(step_dt, n_steps, n_print, record)
     S, V = model.initial_state()
     A = np.zeros_like(S)
-    scratch = np.empty((3, *S.shape))
+    F = np.zeros_like(S)
+    scratch = np.empty((3, *model.mass.shape))
     memory = model.initial_memory()
     # t = 0 (Z9 = 0): CTVDYN only takes cosines; CTFORC and CTDVOU run.
-    F, memory, diag = model.forces(S, V, memory)
+    memory, diag = model.forces(S, V, memory, out=F)
     monitor.observe(0, S, V, A, memory, diag)
     uniform = bool((n_steps == n_steps[0]).all())
     for k in range(1, int(n_steps.max()) + 1):
         h = step_dt if uniform else np.where(k <= n_steps, step_dt, 0.0)
         ctvdyn_step(S, V, A, F, model.mass, h, scratch=scratch)  # CTDV03 240
-        F, memory, diag = model.forces(S, V, memory)  # CTDV03 250-260
+        memory, diag = model.forces(S, V, memory, out=F)  # CTDV03 250-260
         monitor.observe(k, S, V, A, memory, diag)  # CTDV03 270
-    return monitor.result(batch, mode, method, (S, V))
+    return monitor.result(values, identification, mode, method, (S, V))
 
 
 def single_loop(decks: Sequence[Deck], **options) -> list[SideImpactResult]:
