@@ -5,7 +5,7 @@ import pytest
 
 from reference.side_impact import APPENDIX_A, simulate
 from reference.side_impact.printout import table_columns, report_text
-from tests.conftest import decimals
+from tests.helpers import decimals
 
 TABLES = ("occupant", "struck", "striking")
 

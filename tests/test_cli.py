@@ -11,7 +11,7 @@ import pytest
 from reference.side_impact import APPENDIX_A
 from reference.side_impact.printout import TABLE_COLUMNS
 from sandbox.cli import main
-from tests.conftest import ROOT
+from tests.helpers import ROOT
 
 CSV_HEADER = ("time_s,event,occupant_x_in,occupant_y_in,occupant_vx_fps,occupant_vy_fps,"
               "occupant_speed_fps,occupant_ax_g,occupant_ay_g,occupant_acc_g,struck_x_in,struck_y_in,"

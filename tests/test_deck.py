@@ -8,7 +8,7 @@ import pytest
 from reference.side_impact import APPENDIX_A, FIELDS, Deck, DeckBatch, DeckError
 from reference.side_impact.deck import resolve_key, stability_limit
 from sandbox.io import load_deck
-from tests.conftest import ROOT
+from tests.helpers import ROOT
 
 # The Appendix A input table, in line order (values as printed).
 APPENDIX_A_INPUT = [.2, .001, .01, .0, 48., 72., 39., 80., 1200., 3700., 33800., 3700., 33800.,

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from reference.side_impact import APPENDIX_A, DeckBatch, simulate
-from tests.conftest import read_tsv
+from tests.helpers import read_tsv
 
 STIFFNESSES = (300, 600, 1200, 2400)
 

@@ -226,9 +226,10 @@ def tire_force(v_lateral, v_forward_abs, spring: Spring):
     (lines 760-770).  k4 = 0 switches the tires off (line 690).
     """
     rolling = v_forward_abs != 0  # CTFORC 760
-    slip = v_lateral / np.where(rolling, v_forward_abs, 1.0)  # CTFORC 790
-    linear = rolling & (np.abs(slip) < spring.h)  # CTFORC 800
-    force = -np.where(linear, spring.k * slip, spring.g * np.sign(v_lateral))  # CTFORC 770-820
+    with np.errstate(over="ignore", invalid="ignore"):  # a crawling car: the slip saturates
+        slip = v_lateral / np.where(rolling, v_forward_abs, 1.0)  # CTFORC 790
+        linear = rolling & (np.abs(slip) < spring.h)  # CTFORC 800
+        force = -np.where(linear, spring.k * slip, spring.g * np.sign(v_lateral))  # CTFORC 770-820
     return force if spring.k.all() else np.where(spring.k > 0, force, 0.0)  # CTFORC 690
 
 
