@@ -89,3 +89,20 @@ def test_rows_have_every_field():
     r = simulate(APPENDIX_A)
     assert r.rows.shape == (23, len(ROW_FIELDS))
     assert r.status.tolist() == [0] and "stop time" in r.message
+
+
+def test_chunked_threaded_batch_equals_single_runs(monkeypatch):
+    """A batch larger than a chunk runs in chunks on threads and is reassembled in order."""
+    from reference.side_impact import runner
+
+    monkeypatch.setattr(runner, "CHUNK", 3)
+    batch = DeckBatch.from_columns(APPENDIX_A, VARIED)
+    together = simulate(batch, workers=2)
+    assert len(together) == len(batch)
+    for i in range(len(batch)):
+        alone = simulate(batch[i])
+        np.testing.assert_array_equal(together.scenario(i).rows, alone.rows)
+        assert together.scenario(i).events() == alone.events()
+        assert together.deck(i) == batch[i]
+        for key, value in alone.summary.items():
+            np.testing.assert_array_equal(together.summary[key][i], value[0], err_msg=key)
