@@ -8,11 +8,13 @@ Fig. III-1 (lb, in, s, rad).  Each ``S[j, k]`` is a contiguous (N,) array
 that the laws of `laws.py` take directly.
 
 `SideImpactModel` holds the per-scenario constants derived from the decks
-(CTDVIN), the initial state, and `forces`: CTFORC and CT0CC, which compute
-the generalised forces on the three bodies from positions, velocities and
-the laws' memory.  The integrator (CTVDYN) and the event logic (CTDVOU)
-live in their own modules so that the physics engine can use `forces` with
-its own integration.
+(CTDVIN), the initial state, and the forces of the three interacting pairs
+(CTFORC and CT0CC): `vehicle_contact` (the two cars), `tires` (vehicle 1
+and the road) and `restraint` (vehicle 1 and its occupant).  `apply_forces`
+adds them to the bodies in one place; `forces` does all of it for the
+reference, and the physics engine calls the three pair functions from its
+own callbacks.  The integrator (CTVDYN) and the event logic (CTDVOU) live in
+their own modules.
 """
 
 from __future__ import annotations
@@ -47,8 +49,67 @@ class Memory(NamedTuple):
     """The restraint law's memory (see the law of the mode)."""
 
 
+class VehicleContact(NamedTuple):
+    """Forces between the two cars (CTFORC 140-670), each (N,)."""
+
+    fx: np.ndarray
+    """Force on vehicle 2 along space X [lb] (F(1,2)); vehicle 1 gets -fx."""
+    fy: np.ndarray
+    """Force on vehicle 2 along space Y [lb] (F(2,2)); vehicle 1 gets -fy."""
+    struck_moment: np.ndarray
+    """Moment on vehicle 1 about its CG [lb-in] (F(3,1) before the tires)."""
+    striking_moment: np.ndarray
+    """Moment on vehicle 2 about its CG [lb-in] (F(3,2))."""
+    pen: np.ndarray
+    """Total penetration f [in] (D3)."""
+    crush_force: np.ndarray
+    """Crush force N on vehicle 2, along its axis [lb] (F2)."""
+    side_deformation: np.ndarray
+    """Side deformation d [in] (CTFORC 500)."""
+    side_force: np.ndarray
+    """Side force F on vehicle 2 along vehicle 1's x axis [lb] (F1)."""
+    contact: np.ndarray
+    """What CTFORC saw: events.LOADING, HOLDING, UNLOADING or APART (int8)."""
+
+
+class TireForces(NamedTuple):
+    """Lateral tire forces on vehicle 1 (CTFORC 690-870), each (N,)."""
+
+    fx: np.ndarray
+    """Their sum along space X [lb]."""
+    fy: np.ndarray
+    """Their sum along space Y [lb]."""
+    front_moment: np.ndarray
+    """Moment of the front axle about the CG [lb-in]."""
+    rear_moment: np.ndarray
+    """Moment of the rear axle about the CG [lb-in]."""
+    front: np.ndarray
+    """Lateral force of the front axle, vehicle 1's y axis [lb]."""
+    rear: np.ndarray
+    """Lateral force of the rear axle, vehicle 1's y axis [lb]."""
+
+
+class Restraint(NamedTuple):
+    """The restraint's pull on the occupant (CT0CC 160-360), each (N,)."""
+
+    fx: np.ndarray
+    """Along space X [lb] (F(1,3))."""
+    fy: np.ndarray
+    """Along space Y [lb] (F(2,3))."""
+    dx: np.ndarray
+    """Occupant displacement from its initial position, vehicle 1's x [in] (S1)."""
+    dy: np.ndarray
+    """Occupant displacement from its initial position, vehicle 1's y [in] (S2)."""
+    bx: np.ndarray
+    """Restraint force, vehicle 1's x [lb] (CT0CC F1)."""
+    by: np.ndarray
+    """Restraint force, vehicle 1's y [lb] (CT0CC F2)."""
+    outside: np.ndarray
+    """bool: the occupant is beyond a compartment wall (CT0CC 320-350)."""
+
+
 class Diagnostics(NamedTuple):
-    """What `forces` computed on the way, each (N,): for events, tables and plots."""
+    """What a force evaluation computed on the way, each (N,): for events, tables and plots."""
 
     cos1: np.ndarray
     """cos psi1 (C(1,1))."""
@@ -79,6 +140,33 @@ class Diagnostics(NamedTuple):
     outside: np.ndarray
     """bool: the occupant is beyond a compartment wall (CT0CC 320-350)."""
 
+    @classmethod
+    def of(cls, rot, contact: VehicleContact, tires: TireForces, restraint: Restraint) -> Diagnostics:
+        """Gather the diagnostics of the three pair evaluations of one step."""
+        cos, sin = rot
+        return cls(cos[0], sin[0], contact.pen, contact.crush_force, contact.side_deformation,
+                   contact.side_force, tires.front, tires.rear, restraint.dx, restraint.dy,
+                   restraint.bx, restraint.by, contact.contact, restraint.outside)
+
+
+def apply_forces(add, contact: VehicleContact, tires: TireForces, restraint: Restraint) -> None:
+    """Add the three pairs' forces to the bodies, in the listing's order of summation.
+
+    ``add(body, fx, fy, moment)`` adds to one body's force [lb] and moment
+    [lb-in]; the reference adds into its F array, the engine into Pymunk's
+    body force and torque.  The cars' contact forces are equal and opposite
+    (CTFORC 640-650); the moments are not (each about its own CG); the tires
+    act on vehicle 1 alone and the restraint on the occupant alone (its
+    reaction on the car is neglected, Sec. 3.1 assumption 12).  The order
+    (contact, front axle, rear axle) keeps F(3,1)'s sum as CTFORC 660-830
+    forms it, so the engine can be bit-exact.
+    """
+    add(STRIKING, contact.fx, contact.fy, contact.striking_moment)  # CTFORC 620-630, 670
+    add(STRUCK, -contact.fx, -contact.fy, contact.struck_moment)  # CTFORC 640-660
+    add(STRUCK, tires.fx, tires.fy, tires.front_moment)  # CTFORC 830-860, front
+    add(STRUCK, 0.0, 0.0, tires.rear_moment)  # CTFORC 830, rear
+    add(OCCUPANT, restraint.fx, restraint.fy, 0.0)  # CT0CC 290-300
+
 
 class SideImpactModel:
     """The side-impact model of N scenarios in one mode.
@@ -104,9 +192,10 @@ class SideImpactModel:
         self.p = v["strike_point_x"]  # P
         self.x30 = v["occupant_x"]  # X3, CTDVIN 320
         self.y30 = v["occupant_y"]  # Y3, CTDVIN 330
-        self.restraint = laws.Spring.of(v["restraint_stiffness"], v["restraint_force_limit"])  # K9, G9
+        self.restraint_spring = laws.Spring.of(v["restraint_stiffness"],
+                                               v["restraint_force_limit"])  # K9, G9
         self.side = laws.Spring.of(v["side_stiffness"], v["side_force_limit"])  # K(3), G(3)
-        self.tires = laws.Spring.of(units.lb_per_rad_from_lb_per_deg(v["tire_stiffness"]),  # 480
+        self.tires_spring = laws.Spring.of(units.lb_per_rad_from_lb_per_deg(v["tire_stiffness"]),  # 480
                                     v["tire_force_limit"])  # K(4), G(4)
         self.axle_arms = np.stack([self.a, -self.b])  # B(1), B(2)
         self.walls = tuple(v[f"compartment_{s}"] for s in ("rear", "front", "left", "right"))
@@ -152,6 +241,62 @@ class SideImpactModel:
         zero = np.zeros(self.n)
         return Memory(zero, zero, zero, zero, zero, zero)
 
+    def rotations(self, S: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """cos and sin of both cars' yaw, each (2, N): row 0 vehicle 1, row 1 vehicle 2
+        (CTVDYN 270-300)."""
+        return np.cos(S[YAW, :OCCUPANT]), np.sin(S[YAW, :OCCUPANT])
+
+    def vehicle_contact(self, S: np.ndarray, rot, memory: Memory) -> tuple[VehicleContact, Memory]:
+        """Crush and side forces between the cars (Sec. 3.3-3.4; CTFORC 140-670)."""
+        (cos1, cos2), (sin1, sin2) = rot
+        x1 = S[X, STRIKING] - S[X, STRUCK]  # CTFORC 140
+        y1 = S[Y, STRIKING] - S[Y, STRUCK]  # CTFORC 150
+        cos_rel = sin2 * sin1 + cos1 * cos2  # CTFORC 160: cos(psi2 - psi1)
+        gap = self.c - y1 * cos1 + x1 * sin1  # CTFORC 170
+        reach = gap / cos_rel  # CTFORC 180
+        pen = self.e + reach  # CTFORC 190: total penetration along vehicle 2's axis
+        contact = events.contact_condition(pen, memory.pen_max)  # CTFORC 210-330
+        crush_force, pen_max, f1, f2 = laws.crush_force(
+            pen, memory.pen_max, memory.struck_crush, memory.striking_crush, self.crush)
+        d = x1 * cos1 + y1 * sin1 - reach * (sin2 * cos1 - cos2 * sin1) - self.p  # CTFORC 490-500
+        side_force, side_max, side_min = laws.side_force(
+            d, memory.side_max, memory.side_min, self.side, pen > 0)
+        forces = VehicleContact(
+            fx=side_force * cos1 - crush_force * sin2,  # CTFORC 620
+            fy=side_force * sin1 + crush_force * cos2,  # CTFORC 630
+            struck_moment=side_force * self.c - crush_force * (x1 * cos2 + y1 * sin2),  # 660
+            striking_moment=-side_force * gap,  # CTFORC 670
+            pen=pen, crush_force=crush_force, side_deformation=d, side_force=side_force,
+            contact=contact,
+        )
+        return forces, memory._replace(pen_max=pen_max, struck_crush=f1, striking_crush=f2,
+                                       side_max=side_max, side_min=side_min)
+
+    def tires(self, V: np.ndarray, rot) -> TireForces:
+        """Lateral forces of vehicle 1's two lumped axles (Sec. 3.5; CTFORC 690-870)."""
+        (cos1, _), (sin1, _) = rot
+        v_forward = np.abs(V[X, STRUCK] * cos1 + V[Y, STRUCK] * sin1)  # CTFORC 700
+        v_side = V[Y, STRUCK] * cos1 - V[X, STRUCK] * sin1  # CTFORC 710
+        front, rear = laws.tire_force(v_side + self.axle_arms * V[YAW, STRUCK], v_forward,
+                                      self.tires_spring)  # CTFORC 740-820
+        total = front + rear  # CTFORC 820: F3
+        return TireForces(fx=-(total * sin1), fy=total * cos1,  # CTFORC 850-860
+                          front_moment=front * self.a, rear_moment=rear * -self.b,  # CTFORC 830
+                          front=front, rear=rear)
+
+    def restraint(self, S: np.ndarray, rot, memory: Memory) -> tuple[Restraint, Memory]:
+        """The restraint's force on the occupant, and the compartment check (Sec. 3.6; CT0CC)."""
+        (cos1, _), (sin1, _) = rot
+        ox = S[X, OCCUPANT] - S[X, STRUCK]  # CT0CC 160
+        oy = S[Y, OCCUPANT] - S[Y, STRUCK]  # CT0CC 170
+        dx = ox * cos1 + oy * sin1 - self.x30  # CT0CC 180, 200
+        dy = oy * cos1 - ox * sin1 - self.y30  # CT0CC 190, 210
+        bx, by, state = self.laws.restraint_force(dx, dy, self.restraint_spring, memory.restraint)
+        forces = Restraint(fx=bx * cos1 - by * sin1, fy=by * cos1 + bx * sin1,  # CT0CC 290-300
+                           dx=dx, dy=dy, bx=bx, by=by,
+                           outside=laws.outside_compartment(dx, dy, *self.walls))  # CT0CC 320-360
+        return forces, memory._replace(restraint=state)
+
     def forces(self, S: np.ndarray, V: np.ndarray, memory: Memory, *,
                out: np.ndarray) -> tuple[Memory, Diagnostics]:
         """Generalised forces on the three bodies (CTFORC 140-870, CT0CC 160-360).
@@ -163,7 +308,7 @@ class SideImpactModel:
         memory : Memory
         out : ndarray, shape (3, 3, N)
             Receives the forces [lb] and moments [lb-in] on each body
-            (F(J,K) of the listing); out[YAW, OCCUPANT] = 0.
+            (F(J,K) of the listing).
 
         Returns
         -------
@@ -171,52 +316,16 @@ class SideImpactModel:
             The laws' memory after this evaluation.
         diagnostics : Diagnostics
         """
-        cos, sin = np.cos(S[YAW, :OCCUPANT]), np.sin(S[YAW, :OCCUPANT])  # CTVDYN 270-300
-        cos1, cos2 = cos
-        sin1, sin2 = sin
-        # Crush: total penetration along vehicle 2's axis (Sec. 3.3).
-        x1 = S[X, STRIKING] - S[X, STRUCK]  # CTFORC 140
-        y1 = S[Y, STRIKING] - S[Y, STRUCK]  # CTFORC 150
-        cos_rel = sin2 * sin1 + cos1 * cos2  # CTFORC 160: cos(psi2 - psi1)
-        gap = self.c - y1 * cos1 + x1 * sin1  # CTFORC 170
-        reach = gap / cos_rel  # CTFORC 180
-        pen = self.e + reach  # CTFORC 190
-        in_contact = pen > 0  # CTFORC 210
-        contact = events.contact_condition(pen, memory.pen_max)  # CTFORC 210-330
-        crush_force, pen_max, f1, f2 = laws.crush_force(
-            pen, memory.pen_max, memory.struck_crush, memory.striking_crush, self.crush)
-        # Side deformation along vehicle 1's x axis (Sec. 3.4).
-        d = x1 * cos1 + y1 * sin1 - reach * (sin2 * cos1 - cos2 * sin1) - self.p  # CTFORC 490-500
-        side_force, side_max, side_min = laws.side_force(
-            d, memory.side_max, memory.side_min, self.side, in_contact)
-        F = out
-        F[YAW, OCCUPANT] = 0.0
-        F[X, STRIKING] = side_force * cos1 - crush_force * sin2  # CTFORC 620
-        F[Y, STRIKING] = side_force * sin1 + crush_force * cos2  # CTFORC 630
-        F[X, STRUCK] = -F[X, STRIKING]  # CTFORC 640
-        F[Y, STRUCK] = -F[Y, STRIKING]  # CTFORC 650
-        F[YAW, STRUCK] = side_force * self.c - crush_force * (x1 * cos2 + y1 * sin2)  # CTFORC 660
-        F[YAW, STRIKING] = -side_force * gap  # CTFORC 670
-        # Tires of vehicle 1, lumped per axle (Sec. 3.5).
-        v_forward = np.abs(V[X, STRUCK] * cos1 + V[Y, STRUCK] * sin1)  # CTFORC 700
-        v_side = V[Y, STRUCK] * cos1 - V[X, STRUCK] * sin1  # CTFORC 710
-        axles = laws.tire_force(v_side + self.axle_arms * V[YAW, STRUCK], v_forward, self.tires)  # 740
-        tire_front, tire_rear = axles
-        tires = tire_front + tire_rear  # CTFORC 820: F3
-        F[YAW, STRUCK] += tire_front * self.a  # CTFORC 830
-        F[YAW, STRUCK] += tire_rear * -self.b
-        F[X, STRUCK] -= tires * sin1  # CTFORC 850
-        F[Y, STRUCK] += tires * cos1  # CTFORC 860
-        # Occupant restraint (Sec. 3.6).
-        ox = S[X, OCCUPANT] - S[X, STRUCK]  # CT0CC 160
-        oy = S[Y, OCCUPANT] - S[Y, STRUCK]  # CT0CC 170
-        dx = ox * cos1 + oy * sin1 - self.x30  # CT0CC 180, 200
-        dy = oy * cos1 - ox * sin1 - self.y30  # CT0CC 190, 210
-        bx, by, restraint = self.laws.restraint_force(dx, dy, self.restraint, memory.restraint)
-        F[X, OCCUPANT] = bx * cos1 - by * sin1  # CT0CC 290
-        F[Y, OCCUPANT] = by * cos1 + bx * sin1  # CT0CC 300
-        outside = laws.outside_compartment(dx, dy, *self.walls)
-        memory = Memory(pen_max, f1, f2, side_max, side_min, restraint)
-        diagnostics = Diagnostics(cos1, sin1, pen, crush_force, d, side_force, tire_front,
-                                  tire_rear, dx, dy, bx, by, contact, outside)
-        return memory, diagnostics
+        rot = self.rotations(S)
+        contact, memory = self.vehicle_contact(S, rot, memory)
+        tires = self.tires(V, rot)
+        restraint, memory = self.restraint(S, rot, memory)
+        out.fill(0.0)  # CTVDYN 230
+
+        def add(body, fx, fy, moment):
+            out[X, body] += fx
+            out[Y, body] += fy
+            out[YAW, body] += moment
+
+        apply_forces(add, contact, tires, restraint)
+        return memory, Diagnostics.of(rot, contact, tires, restraint)
