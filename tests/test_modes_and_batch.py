@@ -106,3 +106,17 @@ def test_chunked_threaded_batch_equals_single_runs(monkeypatch):
         assert together.deck(i) == batch[i]
         for key, value in alone.summary.items():
             np.testing.assert_array_equal(together.summary[key][i], value[0], err_msg=key)
+
+
+def test_recording_every_step_keeps_the_printout():
+    """record="steps" adds the steps between print lines, and the tables stay the report's."""
+    from reference.side_impact import events
+    from reference.side_impact.printout import table_columns
+
+    steps = simulate(APPENDIX_A, record="steps")
+    printed = simulate(APPENDIX_A)
+    assert (steps.codes() == events.STEP).sum() == 200 - 20
+    np.testing.assert_allclose(steps.column("t")[steps.codes() != events.REGULAR][:3], [0.001, 0.002, 0.003])
+    a, b = table_columns(steps), table_columns(printed)
+    for key in a:
+        assert list(a[key]) == list(b[key]), key

@@ -35,9 +35,9 @@ class DeckError(ValueError):
 
 @dataclass(frozen=True)
 class Field:
-    """One input of the program: line `line` (1-32) of CTDVF1."""
+    """One validated input: a deck line (1-32 of CTDVF1) or, with line None, an option."""
 
-    line: int
+    line: int | None
     unit: str
     text: str
     symbol: str
@@ -58,6 +58,27 @@ class Field:
         above = values > self.lo if self.lo_open else values >= self.lo
         below = values < self.hi if self.hi_open else values <= self.hi
         return above & below
+
+    def label(self) -> str:
+        """``name (line 9)`` for a deck field, ``name`` for an option."""
+        return self.name if self.line is None else f"{self.name} (line {self.line})"
+
+    def check(self, value: object) -> float:
+        """`value` as a float in the valid range; DeckError (one line) otherwise."""
+        if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+            number = None
+        else:
+            try:
+                number = float(value)
+            except ValueError:
+                number = None
+        if number is None:
+            raise DeckError(f"{self.label()} = {value!r} is not a number; valid range {self.range_text()}")
+        if not self.contains(np.array(number)):
+            what = "is out of range" if math.isfinite(number) else "is not a finite number"
+            raise DeckError(f"{self.label()} = {num(number)} {self.unit} {what}; "
+                            f"valid range {self.range_text()}".replace("  ", " "))
+        return number
 
 
 def num(value: float) -> str:
@@ -277,10 +298,7 @@ def coerce_value(name: str, value: object) -> float:
             return float(value)
         except ValueError:
             pass
-    raise DeckError(
-        f"{name} (line {field.line}) = {value!r} is not a number; "
-        f"valid range {field.range_text()}"
-    )
+    raise DeckError(f"{field.label()} = {value!r} is not a number; valid range {field.range_text()}")
 
 
 def coerce_ident(value: object) -> float:
@@ -306,7 +324,7 @@ def validate(values: np.ndarray) -> None:
         field = FIELDS[INDEX[name]]
         where = f"scenario {i}: " if n > 1 else ""
         raise DeckError(
-            f"{where}{name} (line {field.line}) = {num(float(values[INDEX[name], i]))} {field.unit} "
+            f"{where}{field.label()} = {num(float(values[INDEX[name], i]))} {field.unit} "
             f"{reason}; valid range {valid(i)}"
         )
 

@@ -6,6 +6,7 @@ prints BB(O6):
 ====  =====  =====================================================
 code  label  meaning
 ====  =====  =====================================================
+0            a step between print lines (recorded on request only)
 1     OC     the occupant has struck a compartment wall
 2     D      disengagement between vehicles commences
 3     S      separation between vehicles is complete
@@ -24,8 +25,8 @@ from __future__ import annotations
 
 import numpy as np
 
-OC, D, S, REGULAR, R = 1, 2, 3, 4, 5
-LABELS = {OC: "OC", D: "D", S: "S", REGULAR: "", R: "R"}
+STEP, OC, D, S, REGULAR, R = 0, 1, 2, 3, 4, 5
+LABELS = {STEP: "", OC: "OC", D: "D", S: "S", REGULAR: "", R: "R"}
 CODES = {label: code for code, label in LABELS.items() if label}
 
 ENGAGED, DISENGAGED, SEPARATED = 0, 1, 2

@@ -61,11 +61,13 @@ PRINTED_DECIMALS: dict[str, int] = {name: d for table in _TABLES for name, d in 
 
 
 def table_columns(result: SideImpactResult, i: int = 0) -> dict[str, np.ndarray]:
-    """Scenario i's rows as the report's table quantities, in report units (unrounded).
+    """Scenario i's printed rows as the report's table quantities, in report units (unrounded).
 
     Keys are `TABLE_COLUMNS`; ``event`` holds the labels ('' on regular rows).
+    Steps between print lines (``record="steps"``) are left out.
     """
-    c = lambda name: result.column(name, i)  # noqa: E731
+    printed = result.codes(i) != events.STEP
+    c = lambda name: result.column(name, i)[printed]  # noqa: E731
     cos1, sin1 = np.cos(c("yaw_1")), np.sin(c("yaw_1"))
     rel_vx = c("vx_3") - c("vx_1")  # CTDVOU 740
     rel_vy = c("vy_3") - c("vy_1")  # CTDVOU 750
@@ -75,7 +77,7 @@ def table_columns(result: SideImpactResult, i: int = 0) -> dict[str, np.ndarray]
     occ_ay = units.g_from_in_s2(c("ay_3") * cos1 - c("ax_3") * sin1)  # CTDVOU 800
     cols = {
         "time_s": c("t"),
-        "event": np.array([events.LABELS[int(k)] for k in result.codes(i)], dtype=object),
+        "event": np.array([events.LABELS[int(k)] for k in result.codes(i)[printed]], dtype=object),
         "occupant_x_in": c("occupant_dx"),
         "occupant_y_in": c("occupant_dy"),
         "occupant_vx_fps": occ_vx,

@@ -16,7 +16,7 @@ the report's derived columns and units are made at the edge
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -49,7 +49,6 @@ ROW_UNITS: dict[str, str] = {
     "side_force": "lb", "tire_front": "lb", "tire_rear": "lb", "occupant_dx": "in",
     "occupant_dy": "in", "restraint_x": "lb", "restraint_y": "lb",
 }
-COL = {name: i for i, name in enumerate(ROW_FIELDS)}
 
 # Flat (3*3) indices of the eight integrated coordinates, in ROW_FIELDS order.
 _COORDS = np.array([3 * j + k for k, j in ((STRUCK, X), (STRUCK, Y), (STRUCK, YAW),
@@ -58,7 +57,8 @@ _COORDS = np.array([3 * j + k for k, j in ((STRUCK, X), (STRUCK, Y), (STRUCK, YA
 
 RECORD_MODES = ("print", "steps", "summary")
 """print: print-period rows and event lines (the report's tables); steps:
-every step and the event lines; summary: no rows, only events and peaks."""
+every step (code events.STEP between print lines) and the event lines;
+summary: no rows, only events and peaks."""
 
 SUMMARY_FIELDS: dict[str, str] = {
     "occupant_peak_lateral": "in/s^2",
@@ -114,9 +114,17 @@ class Monitor:
         Steps between regular print lines (CTDVOU 390-420, 970).
     record : str
         One of RECORD_MODES.
+    oc_once : bool
+        Flag OC the first time the occupant is beyond a wall, as CT0CC does
+        (True), or every time `Diagnostics.outside` is set (an engine with
+        physical walls sets it when a contact begins).
+    extra_fields : tuple of str
+        Names of per-step quantities a backend adds to every row (`observe`'s
+        `extra`), after ROW_FIELDS.
     """
 
-    def __init__(self, dt, n_steps, n_print, record: str = "print"):
+    def __init__(self, dt, n_steps, n_print, record: str = "print", *, oc_once: bool = True,
+                 extra_fields: tuple[str, ...] = ()):
         if record not in RECORD_MODES:
             raise ValueError(f"record = {record!r} is unknown; valid: {', '.join(RECORD_MODES)}")
         self.n = len(dt)
@@ -124,8 +132,9 @@ class Monitor:
         self.n_steps = np.asarray(n_steps)
         self.last_step = int(self.n_steps.min())  # every scenario is active up to here
         self.grid_print = np.asarray(n_print)
-        self.row_print = np.ones_like(self.grid_print) if record == "steps" else self.grid_print
         self.record = record
+        self.oc_once = oc_once
+        self.fields = ROW_FIELDS + tuple(extra_fields)
         self.vehicle_state = np.full(self.n, events.ENGAGED, dtype=np.int8)  # O5 = 1 (CTDVIN 840)
         self.occupant_flagged = np.zeros(self.n, dtype=bool)  # O4 = 1
         self._rows: list[tuple[np.ndarray, np.ndarray, int]] = []
@@ -148,12 +157,15 @@ class Monitor:
         due = k % every == 0
         return due if active is None else due & active
 
-    def observe(self, k: int, S, V, A, memory: Memory, diag: Diagnostics) -> None:
-        """Take the state after step k (k = 0: the initial state) and what `forces` saw."""
+    def observe(self, k: int, S, V, A, memory: Memory, diag: Diagnostics, extra=()) -> None:
+        """Take the state after step k (k = 0: the initial state) and what `forces` saw.
+
+        `extra` holds one (N,) array per name of `extra_fields`.
+        """
         active = None if k <= self.last_step else k <= self.n_steps
         t = k * self.dt
         # CT0CC 310-360, CTDVOU 230-270: OC once.
-        oc = diag.outside & ~self.occupant_flagged
+        oc = diag.outside & ~self.occupant_flagged if self.oc_once else diag.outside.copy()
         if active is not None:
             oc &= active
         self.occupant_flagged |= oc
@@ -170,12 +182,16 @@ class Monitor:
             if mask.any():
                 sel = np.flatnonzero(mask)
                 self._events.append((sel, t[sel], code))
+        grid = self._due(k, self.grid_print, active)
         if self.record != "summary":
             # CTDVOU prints OC, then the vehicle event, then the regular line.
-            for mask, code in (*lines, (self._due(k, self.row_print, active), events.REGULAR)):
+            lines.append((grid, events.REGULAR))
+            if self.record == "steps":
+                lines.append((~grid if active is None else active & ~grid, events.STEP))
+            for mask, code in lines:
                 if mask.any():
                     sel = np.flatnonzero(mask)
-                    self._rows.append((sel, self._snapshot(sel, t, S, V, A, memory, diag), code))
+                    self._rows.append((sel, self._snapshot(sel, t, S, V, A, memory, diag, extra), code))
         occ_lat = np.abs(A[Y, OCCUPANT] * diag.cos1 - A[X, OCCUPANT] * diag.sin1)  # CTDVOU 800
         self._update_peaks(t, active, {
             "occupant_peak_lateral": occ_lat,
@@ -189,11 +205,10 @@ class Monitor:
             "peak_side_force": np.abs(diag.side_force),
             "peak_restraint_force": diag.restraint_x ** 2 + diag.restraint_y ** 2,
         })
-        grid = self._due(k, self.grid_print, active)
         if grid.any():
             self._update_first_peak(t, occ_lat, grid)
 
-    def _snapshot(self, sel, t, S, V, A, memory: Memory, diag: Diagnostics) -> np.ndarray:
+    def _snapshot(self, sel, t, S, V, A, memory: Memory, diag: Diagnostics, extra) -> np.ndarray:
         n = self.n
         parts = [
             t[sel][None],
@@ -202,7 +217,8 @@ class Monitor:
             A.reshape(9, n)[_COORDS][:, sel],
             np.stack([diag.pen, memory.struck_crush, memory.striking_crush, diag.crush_force,
                       diag.side_deformation, diag.side_force, diag.tire_front, diag.tire_rear,
-                      diag.occupant_dx, diag.occupant_dy, diag.restraint_x, diag.restraint_y])[:, sel],
+                      diag.occupant_dx, diag.occupant_dy, diag.restraint_x, diag.restraint_y,
+                      *extra])[:, sel],
         ]
         return np.concatenate(parts).T
 
@@ -251,15 +267,21 @@ class Monitor:
         return {name: s[name] for name in SUMMARY_FIELDS}
 
     def result(self, values: np.ndarray, identification: tuple, mode: str, method: str,
-               final_state) -> SideImpactResult:
-        """Assemble the result after the last step."""
+               final_state, extras: dict | None = None) -> SideImpactResult:
+        """Assemble the result after the last step; `extras` goes to the result unchanged."""
         ev_sel, ev_t, ev_code = _concat(self._events, 1)
-        row_sel, rows, row_code = _concat(self._rows, len(ROW_FIELDS))
+        row_sel, rows, row_code = _concat(self._rows, len(self.fields))
         S, V = final_state
         finite = np.isfinite(S).all(axis=(0, 1)) & np.isfinite(V).all(axis=(0, 1))
-        return SideImpactResult.assemble(values, identification, mode, method, self.record,
-                                         row_sel, rows, row_code, ev_sel, ev_t, ev_code,
-                                         self.summary(), np.where(finite, 0, -1))
+        n = values.shape[1]
+        return SideImpactResult(
+            decks=values, identification=identification, mode=mode, method=method,
+            record=self.record, rows=rows, row_code=row_code,
+            offsets=np.searchsorted(row_sel, np.arange(n + 1)),
+            event_offsets=np.searchsorted(ev_sel, np.arange(n + 1)),
+            event_time=ev_t, event_code=ev_code, summary=self.summary(),
+            status=np.where(finite, 0, -1), fields=self.fields, extras=extras or {},
+        )
 
 
 def _concat(chunks, width):
@@ -295,7 +317,8 @@ class SideImpactResult:
     rows : ndarray, shape (R, len(ROW_FIELDS))
         All recorded rows, scenario after scenario, in print order.
     row_code : ndarray of int8, shape (R,)
-        events.REGULAR for a print line, else the event code of the line.
+        events.REGULAR for a print line, events.STEP for a step between print
+        lines (``record="steps"``), else the event code of the line.
     offsets : ndarray, shape (N + 1,)
         Scenario i's rows are ``rows[offsets[i]:offsets[i + 1]]``.
     event_offsets, event_time, event_code : ndarray
@@ -305,6 +328,10 @@ class SideImpactResult:
         `SUMMARY_FIELDS`, in the model's units.
     status : ndarray of int, shape (N,)
         0: reached the stop time; -1: the state became non-finite.
+    fields : tuple of str
+        The row columns: ROW_FIELDS, then any a backend added.
+    extras : dict
+        What a backend adds to the summary (the engine's wall contacts), JSON-ready.
     """
 
     decks: np.ndarray
@@ -320,17 +347,8 @@ class SideImpactResult:
     event_code: np.ndarray
     summary: dict
     status: np.ndarray
-
-    @classmethod
-    def assemble(cls, decks, identification, mode, method, record, row_sel, rows, row_code,
-                 ev_sel, ev_t, ev_code, summary, status) -> SideImpactResult:
-        n = decks.shape[1]
-        return cls(
-            decks=decks, identification=identification, mode=mode, method=method, record=record, rows=rows, row_code=row_code,
-            offsets=np.searchsorted(row_sel, np.arange(n + 1)),
-            event_offsets=np.searchsorted(ev_sel, np.arange(n + 1)),
-            event_time=ev_t, event_code=ev_code, summary=summary, status=status,
-        )
+    fields: tuple = ROW_FIELDS
+    extras: dict = field(default_factory=dict)
 
     @classmethod
     def concatenate(cls, parts: list[SideImpactResult]) -> SideImpactResult:
@@ -351,6 +369,7 @@ class SideImpactResult:
             event_code=np.concatenate([p.event_code for p in parts]),
             summary={k: np.concatenate([p.summary[k] for p in parts]) for k in first.summary},
             status=np.concatenate([p.status for p in parts]),
+            fields=first.fields,
         )
 
     def __len__(self) -> int:
@@ -375,11 +394,12 @@ class SideImpactResult:
             offsets=np.array([0, r1 - r0]), event_offsets=np.array([0, e1 - e0]),
             event_time=self.event_time[e0:e1], event_code=self.event_code[e0:e1],
             summary={k: v[i:i + 1] for k, v in self.summary.items()}, status=self.status[i:i + 1],
+            fields=self.fields, extras=self.extras,
         )
 
     def column(self, name: str, i: int = 0) -> np.ndarray:
-        """Scenario i's recorded values of one ROW_FIELDS column."""
-        return self.rows[self.offsets[i]:self.offsets[i + 1], COL[name]]
+        """Scenario i's recorded values of one column of `fields`."""
+        return self.rows[self.offsets[i]:self.offsets[i + 1], self.fields.index(name)]
 
     def codes(self, i: int = 0) -> np.ndarray:
         """Scenario i's row codes."""
@@ -427,6 +447,7 @@ class SideImpactResult:
             "method": self.method,
             "status": int(self.status[i]),
             "message": STATUS_MESSAGES[int(self.status[i])],
+            **self.extras,
             "deck": self.deck(i).as_dict(),
         }
 
