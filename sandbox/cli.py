@@ -13,7 +13,10 @@ from reference.side_impact import APPENDIX_A, MODES, DeckError, simulate
 from reference.side_impact.deck import field_table
 from reference.side_impact.modes import DEFAULT_MODE
 from reference.side_impact.printout import report_text
+from sandbox.engine import SCHEMES, WALLS, EngineOptions, simulate_engine
 from sandbox.io import InputError, check_outputs, load_deck, side_csv, side_json, write_atomic
+from sandbox.render.gif import GifSettings, gif_bytes
+from sandbox.render.plots import side_impact_png
 
 EXIT_INPUT = 2
 
@@ -55,7 +58,29 @@ def _side_parser(sub) -> None:
     p.add_argument("--print-period", metavar="S", help="print period [s] (deck line 3)")
     p.add_argument("--csv", metavar="FILE", help="write the print rows and event rows as CSV")
     p.add_argument("--json", metavar="FILE", help="write the summary (peaks, events, deck) as JSON")
+    p.add_argument("--gif", metavar="FILE", help="write an animation (top view, to scale) as GIF")
+    p.add_argument("--png", metavar="FILE",
+                   help="write the plot of Figs. III-10/11 (decelerations, penetrations) as PNG")
     p.add_argument("--quiet", action="store_true", help="do not print the report's tables")
+    engine = p.add_argument_group("physics engine")
+    engine.add_argument("--engine", choices=("reference", "pymunk"), default="reference",
+                        help="reference: the numpy solver (default); pymunk: the Pymunk engine")
+    engine.add_argument("--scheme", choices=SCHEMES, help="engine integration: report (CTVDYN "
+                        "in Pymunk's hooks, the default) or pymunk (Pymunk's own)")
+    engine.add_argument("--walls", choices=WALLS, help="pass: the report's compartment, OC "
+                        "flagged once (default); contact: the occupant collides with the walls")
+    engine.add_argument("--wall-restitution", metavar="E",
+                        help="occupant-wall restitution [0, 1] (default 0; --walls contact)")
+    engine.add_argument("--wall-friction", metavar="MU",
+                        help="occupant-wall friction coefficient [0, 10] (default 0)")
+    engine.add_argument("--occupant-radius", metavar="IN",
+                        help="radius of the occupant's circle [in] (default 2; --walls contact)")
+    gif = p.add_argument_group("animation")
+    gif.add_argument("--gif-size", metavar="WxH", default="640x480", help="frame size [px] (640x480)")
+    gif.add_argument("--gif-fps", metavar="N", default="500",
+                     help="frames per simulated second (500)")
+    gif.add_argument("--gif-speed", metavar="X", default="0.05",
+                     help="playback speed, simulated seconds per second (0.05: 20x slow motion)")
     p.set_defaults(run=_run_side)
 
 
@@ -73,19 +98,56 @@ def _changes(args) -> dict[str, str]:
     return changes
 
 
+def _engine_options(args) -> EngineOptions | None:
+    given = {name: getattr(args, name) for name in
+             ("scheme", "walls", "wall_restitution", "wall_friction", "occupant_radius")
+             if getattr(args, name) is not None}
+    if args.engine == "reference":
+        if given:
+            flag = "--" + next(iter(given)).replace("_", "-")
+            raise InputError(f"{flag} is an engine option; add --engine pymunk")
+        return None
+    return EngineOptions(**given)
+
+
+def _gif_settings(args) -> GifSettings | None:
+    if not args.gif:
+        return None
+    width, sep, height = args.gif_size.lower().partition("x")
+    if not sep or not width.isdigit() or not height.isdigit():
+        raise InputError(f"--gif-size {args.gif_size!r}: expected WIDTHxHEIGHT in pixels, e.g. 640x480")
+    return GifSettings(width=int(width), height=int(height), fps=args.gif_fps, speed=args.gif_speed)
+
+
 def _run_side(args) -> int:
     deck = load_deck(args.deck) if args.deck else APPENDIX_A
     deck = deck.with_changes(_changes(args))
-    check_outputs([("--csv", args.csv, "csv"), ("--json", args.json, "json")],
+    options = _engine_options(args)
+    gif = _gif_settings(args)
+    check_outputs([("--csv", args.csv, "csv"), ("--json", args.json, "json"),
+                   ("--gif", args.gif, "gif"), ("--png", args.png, "png")],
                   inputs=[args.deck] if args.deck else [])
-    result = simulate(deck, mode=args.mode)
+    record = "steps" if (args.gif or args.png) else "print"
+    if options is None:
+        result = simulate(deck, mode=args.mode, record=record)
+    else:
+        result = simulate_engine(deck, mode=args.mode, options=options, record=record)
     if not args.quiet:
         sys.stdout.write(report_text(result))
     if args.csv:
         write_atomic(args.csv, side_csv(result))
     if args.json:
         write_atomic(args.json, side_json(result))
+    if args.png:
+        write_atomic(args.png, side_impact_png([("", result, 0)], title=_title(args, result)))
+    if gif:
+        write_atomic(args.gif, gif_bytes(result, 0, gif))
     return 0 if result.status[0] == 0 else 1
+
+
+def _title(args, result) -> str:
+    name = args.deck or "Appendix A"
+    return f"{name}  ({result.mode}, {result.method})"
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -18,6 +18,7 @@ import tempfile
 from collections.abc import Iterable
 from pathlib import Path
 
+from reference.side_impact import events
 from reference.side_impact.deck import Deck, DeckError
 from reference.side_impact.printout import TABLE_COLUMNS, table_columns
 from reference.side_impact.result import SideImpactResult
@@ -131,14 +132,21 @@ def write_atomic(path: str | os.PathLike, data: bytes | str) -> None:
 
 
 def side_csv(result: SideImpactResult, i: int = 0) -> str:
-    """Scenario i's rows as CSV: `TABLE_COLUMNS`, unrounded, in the report's units."""
+    """Scenario i's print rows and event rows as CSV: `TABLE_COLUMNS`, unrounded, in the
+    report's units; an engine run with physical walls adds ``wall_impulse_lb_s``, the
+    wall contact impulse of the row's step."""
     cols = table_columns(result, i)
+    names = list(TABLE_COLUMNS)
+    if "wall_impulse" in result.fields:
+        printed = result.codes(i) != events.STEP
+        cols["wall_impulse_lb_s"] = result.column("wall_impulse", i)[printed]
+        names.append("wall_impulse_lb_s")
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
-    writer.writerow(TABLE_COLUMNS)
+    writer.writerow(names)
     for r in range(len(cols["time_s"])):
         writer.writerow([cols[name][r] if name == "event" else repr(float(cols[name][r]))
-                         for name in TABLE_COLUMNS])
+                         for name in names])
     return out.getvalue()
 
 

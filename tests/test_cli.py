@@ -171,3 +171,59 @@ def test_console_script_has_no_traceback(tmp_path):
     assert proc.stderr == ("crash-sandbox side: error: struck_weight (line 10) = -1 lb is out of range; "
                            "valid range (0, 1e+06] lb\n")
     assert proc.stdout == ""
+
+
+def test_engine_gif_png_outputs(capsys, tmp_path):
+    code, out, err = run_cli(capsys, "--quiet", "--engine", "pymunk", "--stop", "0.1",
+                             "--gif", tmp_path / "a.gif", "--png", tmp_path / "a.png",
+                             "--csv", tmp_path / "a.csv", "--json", tmp_path / "a.json")
+    assert code == 0 and err == ""
+    assert (tmp_path / "a.gif").read_bytes()[:6] == b"GIF89a"
+    assert (tmp_path / "a.png").read_bytes()[:4] == b"\x89PNG"
+    rows = (tmp_path / "a.csv").read_text().splitlines()
+    assert rows[0] == CSV_HEADER and len(rows) == 1 + 11 + 1  # print rows .000-.100 and D
+    assert json.loads((tmp_path / "a.json").read_text())["method"] == "pymunk-report"
+
+
+def test_walls_contact_in_csv_and_json(capsys, tmp_path):
+    code, _, _ = run_cli(capsys, "--quiet", "--engine", "pymunk", "--walls", "contact",
+                         "--set", "compartment_left=2", "--csv", tmp_path / "w.csv",
+                         "--json", tmp_path / "w.json")
+    assert code == 0
+    with open(tmp_path / "w.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert "wall_impulse_lb_s" in rows[0]
+    oc = [r for r in rows if r["event"] == "OC"]
+    assert oc and float(oc[0]["wall_impulse_lb_s"]) > 0
+    summary = json.loads((tmp_path / "w.json").read_text())
+    assert summary["wall_contacts"][0]["wall"] == "left"
+    assert summary["wall_contacts"][0]["time_s"] == pytest.approx(float(oc[0]["time_s"]))
+
+
+ENGINE_BAD = {
+    "unknown scheme": (["--engine", "pymunk", "--scheme", "euler"], ["--scheme", "euler"]),
+    "engine option without engine": (["--walls", "contact"], ["--walls is an engine option"]),
+    "negative restitution": (["--engine", "pymunk", "--wall-restitution", "-0.5"],
+                             ["wall_restitution = -0.5", "[0, 1]"]),
+    "unwritable gif path": (["--gif", "/no/such/dir/a.gif"], ["--gif", "does not exist"]),
+    "zero frame rate": (["--gif", "x.gif", "--gif-fps", "0"], ["gif_fps = 0 frames/s"]),
+    "bad gif size": (["--gif", "x.gif", "--gif-size", "big"], ["--gif-size 'big'", "WIDTHxHEIGHT"]),
+    "gif over a csv": (["--gif", "x.csv"], []),
+}
+
+
+@pytest.mark.parametrize("args, words", ENGINE_BAD.values(), ids=ENGINE_BAD.keys())
+def test_bad_engine_and_gif_options(capsys, tmp_path, args, words):
+    if args[-1] == "x.csv":  # an existing CSV may not be replaced by a GIF
+        (tmp_path / "x.csv").write_text("time_s,event\n0.0,\n")
+        words = ["refusing to overwrite", "csv"]
+    args = [str(tmp_path / a) if a.startswith("x.") else a for a in args]
+    try:
+        code = main(["side", "--quiet", *args])
+    except SystemExit as exc:
+        code = exc.code
+    _, err = capsys.readouterr()
+    assert code == 2 and err.count("\n") == 1
+    for word in words:
+        assert word in err
+    assert not (tmp_path / "x.gif").exists()

@@ -51,7 +51,7 @@ class Field:
         """The valid range in interval notation, with the unit: ``(0, 1e+06] lb``."""
         left = "(" if self.lo_open else "["
         right = ")" if self.hi_open else "]"
-        return f"{left}{num(self.lo)}, {num(self.hi)}{right} {self.unit}"
+        return f"{left}{num(self.lo)}, {num(self.hi)}{right} {self.unit}".rstrip()
 
     def contains(self, values: np.ndarray) -> np.ndarray:
         """Which of `values` lie in the valid range (NaN never does)."""
@@ -76,8 +76,8 @@ class Field:
             raise DeckError(f"{self.label()} = {value!r} is not a number; valid range {self.range_text()}")
         if not self.contains(np.array(number)):
             what = "is out of range" if math.isfinite(number) else "is not a finite number"
-            raise DeckError(f"{self.label()} = {num(number)} {self.unit} {what}; "
-                            f"valid range {self.range_text()}".replace("  ", " "))
+            value_text = f"{num(number)} {self.unit}".rstrip()
+            raise DeckError(f"{self.label()} = {value_text} {what}; valid range {self.range_text()}")
         return number
 
 

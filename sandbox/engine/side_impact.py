@@ -53,7 +53,7 @@ from dataclasses import dataclass
 import numpy as np
 import pymunk
 
-from reference.side_impact.deck import INDEX, Deck, DeckBatch, Field
+from reference.side_impact.deck import INDEX, Deck, DeckBatch, DeckError, Field
 from reference.side_impact.model import (
     OCCUPANT, STRIKING, STRUCK, X, Y, YAW, Diagnostics, SideImpactModel, apply_forces)
 from reference.side_impact.modes import DEFAULT_MODE, law_set
@@ -99,7 +99,7 @@ class EngineOptions:
     def __post_init__(self) -> None:
         for name, valid in (("scheme", SCHEMES), ("walls", WALLS)):
             if getattr(self, name) not in valid:
-                raise ValueError(f"{name} = {getattr(self, name)!r} is unknown; valid: {', '.join(valid)}")
+                raise DeckError(f"{name} = {getattr(self, name)!r} is unknown; valid: {', '.join(valid)}")
         for name, spec in OPTION_FIELDS.items():
             object.__setattr__(self, name, spec.check(getattr(self, name)))
 

@@ -1,0 +1,321 @@
+"""Off-screen GIF animation of a side-impact result, from either backend.
+
+Drawing never steps physics: it reads a `SideImpactResult` (recorded with
+``record="steps"`` for smooth motion; any result works) and draws, top down
+and to scale, vehicle 1 with its wheels and its crushed side (a dent of
+depth f1 where vehicle 2's front is), vehicle 2 with its front shortened by
+f2, the occupant on its restraint inside the compartment limits, motion
+trails, the time, live readouts and the event labels as they happen.
+
+Frames are drawn by pygame on an 8-bit surface with the fixed `PALETTE` and
+written by imageio (Pillow) as palette frames, so nothing is quantised.  The
+output is a deterministic function of the result and the settings.
+
+Drawing assumptions (the report gives neither): a car's overhangs are 30 %
+(front) and 40 % (rear) of vehicle 1's wheelbase, and vehicle 2, which the
+model treats as a line, is drawn with vehicle 1's width and length.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+
+import numpy as np
+
+os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
+os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
+os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
+
+import imageio.v3 as iio  # noqa: E402
+import pygame  # noqa: E402
+
+from reference import units  # noqa: E402
+from reference.side_impact import events  # noqa: E402
+from reference.side_impact.deck import DeckError, Field  # noqa: E402
+from reference.side_impact.result import SideImpactResult  # noqa: E402
+
+PALETTE: dict[str, tuple[int, int, int]] = {
+    "background": (250, 250, 246),
+    "grid": (226, 226, 220),
+    "text": (20, 20, 20),
+    "struck": (52, 101, 164),
+    "struck_fill": (196, 214, 236),
+    "striking": (204, 0, 0),
+    "striking_fill": (244, 200, 196),
+    "wheel": (46, 52, 54),
+    "occupant": (245, 121, 0),
+    "restraint": (78, 154, 6),
+    "yielded": (164, 0, 0),
+    "wall": (136, 138, 133),
+    "trail_struck": (150, 180, 220),
+    "trail_striking": (230, 150, 150),
+    "trail_occupant": (250, 190, 120),
+    "event": (117, 80, 123),
+}
+INDEX = {name: i for i, name in enumerate(PALETTE)}
+_PALETTE_BYTES = bytes(np.array(list(PALETTE.values()), dtype=np.uint8).ravel())
+
+FRONT_OVERHANG, REAR_OVERHANG = 0.30, 0.40
+"""Drawn overhangs, as fractions of vehicle 1's wheelbase (an assumption)."""
+WHEEL = (28.0, 9.0)
+"""Drawn wheel length and width [in]."""
+HEADER = 58
+"""Pixels at the top for the readouts."""
+
+SETTING_FIELDS = {
+    f.name.removeprefix("gif_"): f for f in (
+        Field(None, "px", "frame width", "", 160, 4096, lo_open=False, name="gif_width"),
+        Field(None, "px", "frame height", "", 120, 4096, lo_open=False, name="gif_height"),
+        Field(None, "frames/s", "frames per simulated second", "", 0.0, 1e5, name="gif_fps"),
+        Field(None, "", "playback speed (simulated s per s)", "", 0.0, 100.0, name="gif_speed"),
+    )
+}
+"""Validated settings by attribute; the messages name them gif_width ... gif_speed."""
+
+
+@dataclass(frozen=True)
+class GifSettings:
+    """Size [px], frames per simulated second and playback speed of an animation.
+
+    The default, 500 frames per simulated second played at 0.05x, shows a
+    0.2 s impact as 100 frames of 40 ms: 4 s of slow motion.  A frame must
+    last 20 ms to 655 s (GIF timing, in hundredths; browsers slow shorter
+    frames down).
+    """
+
+    width: int = 640
+    height: int = 480
+    fps: float = 500.0
+    speed: float = 0.05
+
+    def __post_init__(self) -> None:
+        for name, spec in SETTING_FIELDS.items():
+            value = spec.check(getattr(self, name))
+            object.__setattr__(self, name, int(value) if name in ("width", "height") else value)
+        ms = self.frame_ms
+        if not 20 <= ms <= 655350:
+            raise DeckError(f"gif frame duration 1/(gif_fps * gif_speed) = {ms:.4g} ms (gif_fps = "
+                            f"{self.fps:g} frames/s, gif_speed = {self.speed:g}) is out of range; "
+                            "valid range [20, 655350] ms")
+
+    @property
+    def frame_ms(self) -> float:
+        """Duration of one frame on playback [ms]."""
+        return 1000.0 / (self.fps * self.speed)
+
+
+class _Timeline:
+    """The result's state at any time: the last recorded step row at or before it."""
+
+    def __init__(self, result: SideImpactResult, i: int):
+        codes = result.codes(i)
+        keep = (codes == events.STEP) | (codes == events.REGULAR)
+        self.t = result.column("t", i)[keep]
+        self.col = {name: result.column(name, i)[keep] for name in result.fields}
+        self.events = result.events(i)
+
+    def index(self, times: np.ndarray) -> np.ndarray:
+        return np.clip(np.searchsorted(self.t, times + 1e-12, side="right") - 1, 0, len(self.t) - 1)
+
+
+class SideImpactScene:
+    """What to draw for one scenario: shapes in each body's frame [in] and the view."""
+
+    def __init__(self, result: SideImpactResult, i: int, settings: GifSettings):
+        deck = result.deck(i)
+        self.deck, self.settings = deck, settings
+        self.line = _Timeline(result, i)
+        a, b, c = deck.struck_cg_to_front_axle, deck.struck_cg_to_rear_axle, deck.struck_half_width
+        wheelbase = a + b
+        self.front, self.rear = a + FRONT_OVERHANG * wheelbase, -(b + REAR_OVERHANG * wheelbase)
+        self.half_width = c
+        self.length = self.front - self.rear
+        self.axles1 = (a, -b)
+        e = deck.striking_cg_to_front
+        front_axle2 = e - FRONT_OVERHANG * wheelbase
+        self.axles2 = (front_axle2, front_axle2 - wheelbase)  # along vehicle 2's heading
+        x0, y0 = deck.occupant_x, deck.occupant_y
+        self.compartment = np.array([(x0 - deck.compartment_rear, y0 - deck.compartment_left),
+                                     (x0 + deck.compartment_front, y0 - deck.compartment_left),
+                                     (x0 + deck.compartment_front, y0 + deck.compartment_right),
+                                     (x0 - deck.compartment_rear, y0 + deck.compartment_right)])
+        self.anchor = np.array([x0, y0])
+        self._fit_view()
+
+    # -- geometry -------------------------------------------------------------
+    @staticmethod
+    def _to_world(points: np.ndarray, x: float, y: float, yaw: float) -> np.ndarray:
+        c, s = np.cos(yaw), np.sin(yaw)
+        return points @ np.array([[c, s], [-s, c]]) + (x, y)
+
+    def struck_outline(self, crush: float, dent_x: float) -> np.ndarray:
+        """Vehicle 1 in its frame, the right side (y = +c) dented by `crush` at `dent_x`."""
+        c, w = self.half_width, self.half_width
+        ramp = 8.0
+        right = []
+        if crush > 0:
+            for x, y in ((dent_x + w + ramp, c), (dent_x + w, c - crush), (dent_x - w, c - crush),
+                         (dent_x - w - ramp, c)):
+                right.append((min(max(x, self.rear), self.front), y))
+        return np.array([(self.rear, -c), (self.front, -c), (self.front, c), *right, (self.rear, c)])
+
+    def striking_outline(self, crush: float) -> np.ndarray:
+        """Vehicle 2 in its frame (its front towards -y), the front shortened by `crush`."""
+        w, e = self.half_width, self.deck.striking_cg_to_front
+        front, rear = -(e - crush), self.length - e
+        return np.array([(-w, front), (w, front), (w, rear), (-w, rear)])
+
+    def wheels(self, axles, along_x: bool) -> list[np.ndarray]:
+        half_l, half_w = WHEEL[0] / 2, WHEEL[1] / 2
+        inset = self.half_width - half_w - 2.0
+        out = []
+        for axle in axles:
+            for side in (-inset, inset):
+                box = np.array([(-half_l, -half_w), (half_l, -half_w), (half_l, half_w), (-half_l, half_w)])
+                if along_x:
+                    out.append(box + (axle, side))
+                else:  # vehicle 2: forward is -y
+                    out.append(box[:, ::-1] + (side, -axle))
+        return out
+
+    def _fit_view(self) -> None:
+        """Scale and offset that keep both cars in view over the whole run."""
+        col = self.line.col
+        pts = []
+        for body, outline in ((1, self.struck_outline(0.0, 0.0)), (2, self.striking_outline(0.0))):
+            c, s = np.cos(col[f"yaw_{body}"]), np.sin(col[f"yaw_{body}"])
+            xs = outline[:, 0, None] * c - outline[:, 1, None] * s + col[f"x_{body}"]
+            ys = outline[:, 0, None] * s + outline[:, 1, None] * c + col[f"y_{body}"]
+            pts.append(np.stack([xs.ravel(), ys.ravel()]))
+        pts = np.concatenate(pts, axis=1)
+        lo, hi = pts.min(axis=1) - 12.0, pts.max(axis=1) + 12.0
+        w, h = self.settings.width - 20, self.settings.height - HEADER - 20
+        self.scale = min(w / (hi[0] - lo[0]), h / (hi[1] - lo[1]))  # [px/in]
+        centre = (lo + hi) / 2
+        self.offset = np.array([self.settings.width / 2, HEADER + 10 + h / 2]) - centre * self.scale
+
+    def to_screen(self, world: np.ndarray) -> list[tuple[int, int]]:
+        """Space frame [in] to pixels: X to the right, Y down (vehicle 1's right side)."""
+        px = np.rint(world * self.scale + self.offset).astype(int)
+        return [tuple(p) for p in np.atleast_2d(px)]
+
+
+def frame_times(result: SideImpactResult, i: int, settings: GifSettings) -> np.ndarray:
+    """Simulated time of each frame [s]: 0, 1/fps, ... up to the stop time."""
+    t_end = result.column("t", i)[-1]
+    return np.arange(int(np.floor(t_end * settings.fps + 1e-9)) + 1) / settings.fps
+
+
+def frames(result: SideImpactResult, i: int = 0, settings: GifSettings | None = None) -> np.ndarray:
+    """All frames of scenario i as palette indices, shape (n_frames, height, width), uint8."""
+    settings = settings or GifSettings()
+    scene = SideImpactScene(result, i, settings)
+    pygame.font.init()
+    font = pygame.font.Font(None, max(14, settings.height // 28))
+    big = pygame.font.Font(None, max(20, settings.height // 14))
+    surface = pygame.Surface((settings.width, settings.height), depth=8)
+    surface.set_palette(list(PALETTE.values()))
+    times = frame_times(result, i, settings)
+    rows = scene.line.index(times)
+    col = scene.line.col
+    dent_x = _dent_positions(scene)
+    out = np.empty((len(times), settings.height, settings.width), dtype=np.uint8)
+    for f, (t, r) in enumerate(zip(times, rows)):
+        _draw(surface, scene, font, big, t, r, rows[: f + 1], col, dent_x[r])
+        out[f] = np.frombuffer(pygame.image.tobytes(surface, "P"), dtype=np.uint8).reshape(
+            settings.height, settings.width)
+    return out
+
+
+def _dent_positions(scene: SideImpactScene) -> np.ndarray:
+    """Where vehicle 2's front is along vehicle 1's side, held once contact ends [in]."""
+    col = scene.line.col
+    x = scene.deck.strike_point_x + col["side_deformation"]
+    touching = col["pen"] > 0
+    last = np.maximum.accumulate(np.where(touching, np.arange(len(x)), 0))
+    return x[last]
+
+
+def _draw(surface, scene: SideImpactScene, font, big, t, r, history, col, dent_x) -> None:
+    ink = INDEX
+    surface.fill(ink["background"])
+    _grid(surface, scene)
+    # trails of the two CGs and the occupant
+    for body, name in ((1, "trail_struck"), (2, "trail_striking"), (3, "trail_occupant")):
+        pts = np.stack([col[f"x_{body}"][history], col[f"y_{body}"][history]], axis=1)
+        if len(pts) > 1:
+            pygame.draw.lines(surface, ink[name], False, scene.to_screen(pts), 1)
+    pose1 = (col["x_1"][r], col["y_1"][r], col["yaw_1"][r])
+    pose2 = (col["x_2"][r], col["y_2"][r], col["yaw_2"][r])
+    for outline, pose, axles, along_x, fill, edge in (
+            (scene.struck_outline(col["pen_1"][r], dent_x), pose1, scene.axles1, True,
+             "struck_fill", "struck"),
+            (scene.striking_outline(col["pen_2"][r]), pose2, scene.axles2, False,
+             "striking_fill", "striking")):
+        body = scene.to_screen(scene._to_world(outline, *pose))
+        pygame.draw.polygon(surface, ink[fill], body)
+        for wheel in scene.wheels(axles, along_x):
+            pygame.draw.polygon(surface, ink["wheel"], scene.to_screen(scene._to_world(wheel, *pose)))
+        pygame.draw.polygon(surface, ink[edge], body, 2)
+    # compartment limits, restraint and occupant
+    pygame.draw.polygon(surface, ink["wall"], scene.to_screen(scene._to_world(scene.compartment, *pose1)), 1)
+    anchor = scene.to_screen(scene._to_world(scene.anchor[None], *pose1))[0]
+    occupant = scene.to_screen(np.array([col["x_3"][r], col["y_3"][r]]))[0]
+    force = np.hypot(col["restraint_x"][r], col["restraint_y"][r])
+    yielded = force >= 0.999 * scene.deck.restraint_force_limit
+    pygame.draw.line(surface, ink["yielded" if yielded else "restraint"], anchor, occupant, 2)
+    pygame.draw.circle(surface, ink["occupant"], occupant, max(3, int(6 * scene.scale)))
+    _readouts(surface, scene, font, big, t, r, col)
+
+
+def _grid(surface, scene: SideImpactScene) -> None:
+    """Lines every 50 in of the space frame, and a 50 in scale bar."""
+    step = 50.0
+    w, h = scene.settings.width, scene.settings.height
+    x_lo, x_hi = (np.array([0, w]) - scene.offset[0]) / scene.scale
+    y_lo, y_hi = (np.array([HEADER, h]) - scene.offset[1]) / scene.scale
+    for x in np.arange(np.ceil(x_lo / step) * step, x_hi, step):
+        px = int(round(x * scene.scale + scene.offset[0]))
+        pygame.draw.line(surface, INDEX["grid"], (px, HEADER), (px, h))
+    for y in np.arange(np.ceil(y_lo / step) * step, y_hi, step):
+        py = int(round(y * scene.scale + scene.offset[1]))
+        pygame.draw.line(surface, INDEX["grid"], (0, py), (w, py))
+    bar = int(round(step * scene.scale))
+    pygame.draw.line(surface, INDEX["text"], (10, h - 10), (10 + bar, h - 10), 2)
+
+
+def _readouts(surface, scene: SideImpactScene, font, big, t, r, col) -> None:
+    ink = PALETTE
+    cos1, sin1 = np.cos(col["yaw_1"][r]), np.sin(col["yaw_1"][r])
+    lateral = units.g_from_in_s2(col["ay_3"][r] * cos1 - col["ax_3"][r] * sin1)
+    speed1 = units.mph_from_in_s(np.hypot(col["vx_1"][r], col["vy_1"][r]))
+    speed2 = units.mph_from_in_s(np.hypot(col["vx_2"][r], col["vy_2"][r]))
+    lines = (
+        f"t = {t:.3f} s",
+        f"occupant lateral {lateral:6.2f} g    crush struck {col['pen_1'][r]:5.2f} in  "
+        f"striking {col['pen_2'][r]:5.2f} in",
+        f"speed struck {speed1:5.2f} mph   striking {speed2:5.2f} mph   "
+        f"crush force {col['crush_force'][r] / 1000:6.1f} kip",
+    )
+    for n, text in enumerate(lines):
+        surface.blit(font.render(text, False, ink["text"]), (8, 4 + n * (HEADER // 3)))
+    past = [(te, code) for te, code in scene.line.events if te <= t + 1e-12]
+    label = "  ".join(f"{code} {te:.3f}" for te, code in past)
+    if label:
+        text = font.render(label, False, ink["event"])
+        surface.blit(text, (scene.settings.width - text.get_width() - 8, 4))
+    if past and t - past[-1][0] < 0.01:  # a new event: a large label for 10 ms
+        text = big.render(past[-1][1], False, ink["event"])
+        surface.blit(text, (scene.settings.width - text.get_width() - 12, HEADER + 8))
+    scale_text = font.render("50 in", False, ink["text"])
+    surface.blit(scale_text, (10, scene.settings.height - 14 - scale_text.get_height()))
+
+
+def gif_bytes(result: SideImpactResult, i: int = 0, settings: GifSettings | None = None) -> bytes:
+    """The animation of scenario i as GIF bytes (palette frames, looping)."""
+    settings = settings or GifSettings()
+    stack = frames(result, i, settings)
+    return iio.imwrite("<bytes>", stack, extension=".gif", plugin="pillow", mode="P",
+                       palette=_PALETTE_BYTES, duration=int(round(settings.frame_ms)), loop=0,
+                       optimize=False)

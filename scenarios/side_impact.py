@@ -1,0 +1,91 @@
+"""Side-impact scenarios: the report's tables, CSV, JSON, a plot and an animation each.
+
+    python scenarios/side_impact.py                 # all, into out/side_impact/
+    python scenarios/side_impact.py oblique --out DIR
+
+Each scenario writes NAME.txt (the printout), NAME.csv, NAME.json, NAME.png
+(Figs. III-10/11 style) and NAME.gif.  ``restraint_family`` also plots Case I
+of Table III-3 for restraint stiffnesses of 300 to 4800 lb/in, as Figs.
+III-10 and III-11 do.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from reference.side_impact import APPENDIX_A, DeckBatch, simulate
+from reference.side_impact.printout import report_text
+from sandbox.engine import EngineOptions, simulate_engine
+from sandbox.io import check_outputs, load_deck, side_csv, side_json, write_atomic
+from sandbox.render.gif import gif_bytes
+from sandbox.render.plots import side_impact_png
+
+HERE = Path(__file__).parent
+
+SCENARIOS = {
+    "appendix_a": ("Appendix A", "appendix_a.toml", {}, None),
+    "appendix_b": ("Appendix A with --set 32=4000: a restraint yielding at 4000 lb (Appendix B)",
+                   "appendix_a.toml", {"32": 4000}, None),
+    "moving_struck_car": ("The struck car moving at 40 mph (the report's dotted lines)",
+                          "moving_struck_car.toml", {}, None),
+    "oblique": ("Oblique: striking car at 30 deg, 30 in behind the CG", "oblique_30deg.toml", {}, None),
+    "compartment_contact": ("Appendix A in the Pymunk engine with physical compartment walls "
+                            "(restitution 0.2)", "appendix_a.toml", {},
+                            EngineOptions(walls="contact", wall_restitution=0.2)),
+}
+FAMILY = (300, 600, 1200, 2400, 4800)
+
+
+def run_scenario(name: str, out: Path) -> None:
+    title, deck_file, changes, engine = SCENARIOS[name]
+    deck = load_deck(HERE / deck_file).with_changes(changes)
+    paths = {kind: out / f"{name}.{kind}" for kind in ("txt", "csv", "json", "png", "gif")}
+    check_outputs([(kind, path, "text" if kind == "txt" else kind) for kind, path in paths.items()])
+    if engine is None:
+        result = simulate(deck, record="steps")
+    else:
+        result = simulate_engine(deck, options=engine, record="steps")
+    write_atomic(paths["txt"], report_text(result))
+    write_atomic(paths["csv"], side_csv(result))
+    write_atomic(paths["json"], side_json(result))
+    write_atomic(paths["png"], side_impact_png([("", result, 0)], title=f"{title}\n({result.method})"))
+    write_atomic(paths["gif"], gif_bytes(result))
+    print(f"{name}: {title}; events {result.events()}")
+
+
+def run_family(out: Path) -> None:
+    """Case I of Table III-3: the Appendix A deck with the restraint stiffness varied."""
+    batch = DeckBatch.from_columns(APPENDIX_A, {"restraint_stiffness": FAMILY})
+    result = simulate(batch, record="steps")
+    path = out / "restraint_family.png"
+    check_outputs([("png", path, "png")])
+    write_atomic(path, side_impact_png(
+        [(f"{k:g} lb/in", result, i) for i, k in enumerate(FAMILY)],
+        title="Production car into production car, restraint stiffness varied "
+              "(Table III-3 Case I; Figs. III-10, III-11)"))
+    peaks = result.summary_columns()["occupant_first_peak_lateral_g"]
+    print("restraint_family: first occupant peak [g] " +
+          ", ".join(f"{k:g} lb/in {p:.1f}" for k, p in zip(FAMILY, peaks)))
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    every = [*SCENARIOS, "restraint_family"]
+    ap.add_argument("names", nargs="*", metavar="NAME",
+                    help=f"scenarios to run, of {', '.join(every)} (default: all)")
+    ap.add_argument("--out", type=Path, default=Path("out") / "side_impact")
+    args = ap.parse_args(argv)
+    unknown = [n for n in args.names if n not in every]
+    if unknown:
+        ap.error(f"unknown scenario {unknown[0]!r}; valid: {', '.join(every)}")
+    args.out.mkdir(parents=True, exist_ok=True)
+    for name in args.names or every:
+        if name == "restraint_family":
+            run_family(args.out)
+        else:
+            run_scenario(name, args.out)
+
+
+if __name__ == "__main__":
+    main()
