@@ -14,7 +14,7 @@ from reference.side_impact.deck import field_table
 from reference.side_impact.modes import DEFAULT_MODE
 from reference.side_impact.printout import report_text
 from sandbox.engine import SCHEMES, WALLS, EngineOptions, simulate_engine
-from sandbox.io import InputError, check_outputs, load_deck, side_csv, side_json, write_atomic
+from sandbox.io import InputError, check_outputs, load_side_input, side_csv, side_json, write_atomic
 from sandbox.render.gif import GifSettings, gif_bytes
 from sandbox.render.plots import side_impact_png
 
@@ -33,9 +33,10 @@ Run the side-impact program of Part III (CTDV) on a deck and print the
 report's tables.  With no DECK it runs Appendix A.
 
 DECK is a TOML file of name = value pairs (*.toml; fields not given keep
-their Appendix A value) or the report's data file CTDVF1 (any other name:
-one value per line in line order 1-32, optionally followed by the four
-identification numbers).  --set changes a value by line number or by name,
+their Appendix A value; an optional [engine] table holds the engine options
+below by name, e.g. walls = "contact", wall_restitution = 0.2) or the
+report's data file CTDVF1 (any other name: one value per line in line order
+1-32, optionally followed by the four identification numbers).  --set changes a value by line number or by name,
 as program CTDV04 did: --set 32=4000 and --set restraint_force_limit=4000
 are the same.
 """
@@ -63,8 +64,9 @@ def _side_parser(sub) -> None:
                    help="write the plot of Figs. III-10/11 (decelerations, penetrations) as PNG")
     p.add_argument("--quiet", action="store_true", help="do not print the report's tables")
     engine = p.add_argument_group("physics engine")
-    engine.add_argument("--engine", choices=("reference", "pymunk"), default="reference",
-                        help="reference: the numpy solver (default); pymunk: the Pymunk engine")
+    engine.add_argument("--engine", choices=("reference", "pymunk"),
+                        help="reference: the numpy solver (default); pymunk: the Pymunk engine "
+                             "(the default for a TOML deck with an [engine] table)")
     engine.add_argument("--scheme", choices=SCHEMES, help="engine integration: report (CTVDYN "
                         "in Pymunk's hooks, the default) or pymunk (Pymunk's own)")
     engine.add_argument("--walls", choices=WALLS, help="pass: the report's compartment, OC "
@@ -98,16 +100,24 @@ def _changes(args) -> dict[str, str]:
     return changes
 
 
-def _engine_options(args) -> EngineOptions | None:
-    given = {name: getattr(args, name) for name in
-             ("scheme", "walls", "wall_restitution", "wall_friction", "occupant_radius")
-             if getattr(args, name) is not None}
-    if args.engine == "reference":
+ENGINE_KEYS = ("scheme", "walls", "wall_restitution", "wall_friction", "occupant_radius")
+
+
+def _engine_options(args, table: dict | None) -> EngineOptions | None:
+    """The engine options of the deck's [engine] table and the flags (which win), or None
+    for the reference solver."""
+    given = {name: getattr(args, name) for name in ENGINE_KEYS if getattr(args, name) is not None}
+    engine = args.engine or ("pymunk" if table is not None else "reference")
+    if engine == "reference":
         if given:
             flag = "--" + next(iter(given)).replace("_", "-")
             raise InputError(f"{flag} is an engine option; add --engine pymunk")
         return None
-    return EngineOptions(**given)
+    table = dict(table or {})
+    unknown = [k for k in table if k not in ENGINE_KEYS]
+    if unknown:
+        raise InputError(f"[engine] {unknown[0]} is unknown; valid keys: {', '.join(ENGINE_KEYS)}")
+    return EngineOptions(**{**table, **given})
 
 
 def _gif_settings(args) -> GifSettings | None:
@@ -120,9 +130,9 @@ def _gif_settings(args) -> GifSettings | None:
 
 
 def _run_side(args) -> int:
-    deck = load_deck(args.deck) if args.deck else APPENDIX_A
+    deck, table = load_side_input(args.deck) if args.deck else (APPENDIX_A, None)
     deck = deck.with_changes(_changes(args))
-    options = _engine_options(args)
+    options = _engine_options(args, table)
     gif = _gif_settings(args)
     check_outputs([("--csv", args.csv, "csv"), ("--json", args.json, "json"),
                    ("--gif", args.gif, "gif"), ("--png", args.png, "png")],

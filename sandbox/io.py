@@ -19,7 +19,7 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from reference.side_impact import events
-from reference.side_impact.deck import Deck, DeckError
+from reference.side_impact.deck import Deck, DeckError, parse_toml
 from reference.side_impact.printout import TABLE_COLUMNS, table_columns
 from reference.side_impact.result import SideImpactResult
 
@@ -33,6 +33,16 @@ class InputError(ValueError):
 
 def load_deck(path: str | os.PathLike) -> Deck:
     """A side-impact deck from a TOML file or a CTDVF1 data file."""
+    return load_side_input(path)[0]
+
+
+def load_side_input(path: str | os.PathLike) -> tuple[Deck, dict | None]:
+    """A side-impact deck, and the ``[engine]`` table of a TOML deck (None if it has none).
+
+    The table holds `sandbox.engine.EngineOptions` fields (scheme, walls,
+    wall_restitution, wall_friction, occupant_radius); the deck's 32 fields
+    stay flat ``name = value`` pairs.
+    """
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
@@ -44,9 +54,13 @@ def load_deck(path: str | os.PathLike) -> Deck:
         raise DeckError(f"deck file {path} is not a text file") from None
     except OSError as exc:
         raise InputError(f"deck file {path} cannot be read: {exc.strerror}") from None
-    if path.suffix.lower() == ".toml":
-        return Deck.from_toml(text, source=str(path))
-    return Deck.from_ctdvf1(text, source=str(path))
+    if path.suffix.lower() != ".toml":
+        return Deck.from_ctdvf1(text, source=str(path)), None
+    data = parse_toml(text, str(path))
+    engine = data.pop("engine", None)
+    if engine is not None and not isinstance(engine, dict):
+        raise DeckError(f"{path}: engine = {engine!r} must be a table [engine]")
+    return Deck.from_toml_data(data, str(path)), engine
 
 
 def sniff_kind(path: Path) -> str | None:

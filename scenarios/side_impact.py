@@ -17,35 +17,37 @@ from pathlib import Path
 from reference.side_impact import APPENDIX_A, DeckBatch, simulate
 from reference.side_impact.printout import report_text
 from sandbox.engine import EngineOptions, simulate_engine
-from sandbox.io import check_outputs, load_deck, side_csv, side_json, write_atomic
+from sandbox.io import check_outputs, load_side_input, side_csv, side_json, write_atomic
 from sandbox.render.gif import gif_bytes
 from sandbox.render.plots import side_impact_png
 
 HERE = Path(__file__).parent
 
 SCENARIOS = {
-    "appendix_a": ("Appendix A", "appendix_a.toml", {}, None),
+    "appendix_a": ("Appendix A", "appendix_a.toml", {}),
     "appendix_b": ("Appendix A with --set 32=4000: a restraint yielding at 4000 lb (Appendix B)",
-                   "appendix_a.toml", {"32": 4000}, None),
+                   "appendix_a.toml", {"32": 4000}),
     "moving_struck_car": ("The struck car moving at 40 mph (the report's dotted lines)",
-                          "moving_struck_car.toml", {}, None),
-    "oblique": ("Oblique: striking car at 30 deg, 30 in behind the CG", "oblique_30deg.toml", {}, None),
+                          "moving_struck_car.toml", {}),
+    "oblique": ("Oblique: striking car at 30 deg, 30 in behind the CG", "oblique_30deg.toml", {}),
     "compartment_contact": ("Appendix A in the Pymunk engine with physical compartment walls "
-                            "(restitution 0.2)", "appendix_a.toml", {},
-                            EngineOptions(walls="contact", wall_restitution=0.2)),
+                            "(restitution 0.2, friction 0.3)", "compartment_contact.toml", {}),
 }
+"""name: (title, deck file in scenarios/, changes by line or name).  A deck with an
+[engine] table runs in the Pymunk engine."""
 FAMILY = (300, 600, 1200, 2400, 4800)
 
 
 def run_scenario(name: str, out: Path) -> None:
-    title, deck_file, changes, engine = SCENARIOS[name]
-    deck = load_deck(HERE / deck_file).with_changes(changes)
+    title, deck_file, changes = SCENARIOS[name]
+    deck, engine = load_side_input(HERE / deck_file)
+    deck = deck.with_changes(changes)
     paths = {kind: out / f"{name}.{kind}" for kind in ("txt", "csv", "json", "png", "gif")}
     check_outputs([(kind, path, "text" if kind == "txt" else kind) for kind, path in paths.items()])
     if engine is None:
         result = simulate(deck, record="steps")
     else:
-        result = simulate_engine(deck, options=engine, record="steps")
+        result = simulate_engine(deck, options=EngineOptions(**engine), record="steps")
     write_atomic(paths["txt"], report_text(result))
     write_atomic(paths["csv"], side_csv(result))
     write_atomic(paths["json"], side_json(result))

@@ -227,3 +227,24 @@ def test_bad_engine_and_gif_options(capsys, tmp_path, args, words):
     for word in words:
         assert word in err
     assert not (tmp_path / "x.gif").exists()
+
+
+def test_engine_table_in_a_toml_deck(capsys, tmp_path):
+    """[engine] in a deck selects the engine; flags override its values."""
+    code, _, _ = run_cli(capsys, "--quiet", ROOT / "scenarios" / "compartment_contact.toml",
+                         "--json", tmp_path / "a.json")
+    summary = json.loads((tmp_path / "a.json").read_text())
+    assert code == 0 and summary["method"] == "pymunk-report" and "wall_contacts" in summary
+    run_cli(capsys, "--quiet", ROOT / "scenarios" / "compartment_contact.toml", "--walls", "pass",
+            "--json", tmp_path / "b.json")
+    assert "wall_contacts" not in json.loads((tmp_path / "b.json").read_text())
+    run_cli(capsys, "--quiet", ROOT / "scenarios" / "compartment_contact.toml", "--engine",
+            "reference", "--json", tmp_path / "c.json")
+    assert json.loads((tmp_path / "c.json").read_text())["method"] == "ctvdyn"
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[engine]\nwall_restitution = 2.0\n')
+    code, _, err = run_cli(capsys, bad)
+    assert code == 2 and "wall_restitution = 2 is out of range; valid range [0, 1]" in err
+    bad.write_text('[engine]\nbounce = 1\n')
+    code, _, err = run_cli(capsys, bad)
+    assert code == 2 and "[engine] bounce is unknown" in err

@@ -200,10 +200,11 @@ class Deck:
     @classmethod
     def from_toml(cls, text: str, source: str = "deck") -> Deck:
         """A deck from TOML text of ``name = value`` pairs; fields not given keep Appendix A's."""
-        try:
-            data = tomllib.loads(text)
-        except tomllib.TOMLDecodeError as exc:
-            raise DeckError(f"{source}: not valid TOML: {exc}") from None
+        return cls.from_toml_data(parse_toml(text, source), source)
+
+    @classmethod
+    def from_toml_data(cls, data: Mapping[str, object], source: str = "deck") -> Deck:
+        """A deck from parsed TOML: flat ``name = value`` pairs, no tables."""
         for key, value in data.items():
             if isinstance(value, dict):
                 raise DeckError(f"{source}: unexpected table [{key}]; a deck is flat name = value pairs")
@@ -270,6 +271,14 @@ ID_LENGTHS = (0, 4, 5)
 (time, day, month, year), or those and CTDVCH's revision time (CTDVCH 230)."""
 
 assert [f.line for f in FIELDS] == list(range(1, 33))
+
+
+def parse_toml(text: str, source: str = "deck") -> dict:
+    """TOML text as a dict; DeckError (one line) if it is not valid TOML."""
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise DeckError(f"{source}: not valid TOML: {exc}") from None
 
 
 def resolve_key(key: str | int) -> str:
