@@ -129,22 +129,30 @@ def test_pymunk_scheme_converges_to_the_reference(converged):
     assert order == pytest.approx([1.0, 1.0, 1.0], abs=0.1)
 
 
+@pytest.mark.parametrize("left", [2.0, 1.0])
 @pytest.mark.parametrize("scheme", ["report", "pymunk"])
-def test_walls_contact_keeps_the_occupant_inside(scheme):
-    """A 2 in left wall: the occupant stops there (tolerance 0.1 in: Pymunk's slop, 0.01 in,
-    plus one step of approach at ~10 ft/s), and each contact is an OC event with an impulse."""
-    deck = APPENDIX_A.with_changes({"compartment_left": 2.0})
+def test_walls_contact_keeps_the_occupant_inside(scheme, left):
+    """The occupant stops at the left wall.  Tolerance: contacts are found after a step's
+    move, so at any step the occupant may be past the wall by one step of its approach,
+    |v| dt of the step before (0.19-0.23 in when it first arrives here), plus 0.05 in of
+    overlap that Pymunk is still removing (measured: at most 0.044 in resting, 0.055 in
+    on a rebound).  Each contact is an OC event with its impulse."""
+    deck = APPENDIX_A.with_changes({"compartment_left": left})
     free = simulate(deck, record="steps")
     assert free.column("occupant_dy").min() < -4.0  # without walls it goes through
     r = simulate_engine(deck, options=EngineOptions(scheme=scheme, walls="contact",
                                                     wall_restitution=0.3), record="steps")
-    assert r.column("occupant_dy").min() >= -2.0 - 0.1
+    steps = np.isin(r.codes(), [events.STEP, events.REGULAR])  # event lines repeat their step
+    dy = r.column("occupant_dy")[steps]
+    approach = np.abs(r.column("vy_3") - r.column("vy_1"))[steps]
+    past = -(dy[1:] + left)
+    assert (past <= approach[:-1] * 1e-3 + 0.05).all()
+    assert past.max() > 0.0  # it did reach the wall
     contacts = r.extras["wall_contacts"]
     oc_times = [t for t, code in r.events() if code == "OC"]
     assert len(contacts) == len(oc_times) >= 1
     assert [c["time_s"] for c in contacts] == pytest.approx(oc_times)
     assert contacts[0]["wall"] == "left" and contacts[0]["impulse_lb_s"] > 10.0
-    steps = np.isin(r.codes(), [events.STEP, events.REGULAR])  # event lines repeat their step
     assert r.column("wall_impulse")[steps].sum() == pytest.approx(
         sum(c["impulse_lb_s"] for c in contacts))
 

@@ -122,6 +122,9 @@ class SideImpactSpace:
         self.dt = float(values[INDEX["calc_period"], 0])
         self.space = space = pymunk.Space()  # no gravity: the ground plane; sleeping stays off
         space.collision_slop = 0.01  # [in]
+        # Pymunk's default removes 10 % of an overlap per 1/60 s, 0.6 % per 1 ms step: too
+        # slow against CTVDYN's half-step term (a dt^2/2 a step).  Remove 20 % per step.
+        space.collision_bias = (1.0 - 0.2) ** (1.0 / self.dt)
         m = model.mass[:, 0]
         self.inertia = ((m[0], m[0], m[6]), (m[1], m[1], m[7]), (m[2], m[2], math.inf))
         self.bodies = [pymunk.Body(mass=mx, moment=i) for mx, _, i in self.inertia]
