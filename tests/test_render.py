@@ -44,8 +44,7 @@ def test_the_cars_and_the_occupant_move(gif):
     _, stack = gif
     first, last = stack[0], stack[-1]
     for ink in ("striking_fill", "struck_fill", "occupant"):
-        (c0, n0), (c1, n1) = _centroid(first, ink), _centroid(last, ink)
-        assert n0 > 0 and n1 > 0, ink
+        assert _centroid(first, ink)[1] > 0 and _centroid(last, ink)[1] > 0, ink
     # the striking car drives up the screen (-Y) into the struck car, which is pushed up too
     assert _centroid(last, "striking_fill")[0][1] < _centroid(first, "striking_fill")[0][1] - 5
     assert _centroid(last, "struck_fill")[0][1] < _centroid(first, "struck_fill")[0][1] - 1

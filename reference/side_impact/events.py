@@ -27,7 +27,6 @@ import numpy as np
 
 STEP, OC, D, S, REGULAR, R = 0, 1, 2, 3, 4, 5
 LABELS = {STEP: "", OC: "OC", D: "D", S: "S", REGULAR: "", R: "R"}
-CODES = {label: code for code, label in LABELS.items() if label}
 
 ENGAGED, DISENGAGED, SEPARATED = 0, 1, 2
 """States of O5 between steps (listing values 1, 3, 5)."""

@@ -56,8 +56,6 @@ _TABLES = (
       ("striking_vx_mph", 2), ("striking_vy_mph", 2), ("striking_ax_g", 2),
       ("striking_ay_g", 2), ("striking_pen_in", 2))),
 )
-PRINTED_DECIMALS: dict[str, int] = {name: d for table in _TABLES for name, d in table[4]}
-"""Decimals the report prints for each numeric column."""
 
 
 def table_columns(result: SideImpactResult, i: int = 0) -> dict[str, np.ndarray]:

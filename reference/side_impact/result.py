@@ -8,7 +8,7 @@ the summary peaks.  `Monitor.result` assembles a `SideImpactResult`, which
 the printout, CSV and JSON writers, plots and GIFs take whichever backend
 produced it.
 
-Rows hold raw quantities in the model's units (`ROW_FIELDS`, `ROW_UNITS`);
+Rows hold raw quantities in the model's units (`ROW_FIELDS`);
 the report's derived columns and units are made at the edge
 (`printout.table_columns`).
 """
@@ -33,22 +33,11 @@ ROW_FIELDS: tuple[str, ...] = (
     "pen", "pen_1", "pen_2", "crush_force", "side_deformation", "side_force",
     "tire_front", "tire_rear", "occupant_dx", "occupant_dy", "restraint_x", "restraint_y",
 )
-"""Row columns: time; position, velocity, acceleration of bodies 1 (struck),
-2 (striking), 3 (occupant) in the space frame; then the force evaluation's
-quantities (`model.Diagnostics`), with pen_1, pen_2 the crush D1, D2."""
+"""Row columns: time [s]; position [in, rad], velocity [in/s, rad/s] and
+acceleration [in/s^2, rad/s^2] of bodies 1 (struck), 2 (striking), 3
+(occupant) in the space frame; then what the force evaluation computed
+(`model.Diagnostics`: [in] and [lb]), with pen_1, pen_2 the crush D1, D2."""
 
-ROW_UNITS: dict[str, str] = {
-    "t": "s",
-    **{f"{q}_{b}": "in" for q in ("x", "y") for b in (1, 2, 3)},
-    **{f"yaw_{b}": "rad" for b in (1, 2)},
-    **{f"{q}_{b}": "in/s" for q in ("vx", "vy") for b in (1, 2, 3)},
-    **{f"w_{b}": "rad/s" for b in (1, 2)},
-    **{f"{q}_{b}": "in/s^2" for q in ("ax", "ay") for b in (1, 2, 3)},
-    **{f"alpha_{b}": "rad/s^2" for b in (1, 2)},
-    "pen": "in", "pen_1": "in", "pen_2": "in", "crush_force": "lb", "side_deformation": "in",
-    "side_force": "lb", "tire_front": "lb", "tire_rear": "lb", "occupant_dx": "in",
-    "occupant_dy": "in", "restraint_x": "lb", "restraint_y": "lb",
-}
 
 # Flat (3*3) indices of the eight integrated coordinates, in ROW_FIELDS order.
 _COORDS = np.array([3 * j + k for k, j in ((STRUCK, X), (STRUCK, Y), (STRUCK, YAW),
