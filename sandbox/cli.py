@@ -7,16 +7,25 @@ one-line message on stderr and exit status 2; no traceback.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
+import warnings
 
 from reference.side_impact import APPENDIX_A, MODES, DeckError, simulate
 from reference.side_impact.deck import field_table
 from reference.side_impact.modes import DEFAULT_MODE
 from reference.side_impact.printout import report_text
+from reference.springs import StepWarning
+from reference.springs import simulate as simulate_springs
+from reference.springs.printout import report_text as springs_report
 from sandbox.engine import SCHEMES, WALLS, EngineOptions, simulate_engine
-from sandbox.io import InputError, check_outputs, load_side_input, side_csv, side_json, write_atomic
+from sandbox.engine.springs import simulate_springs_engine
+from sandbox.io import (InputError, check_outputs, load_side_input, load_spring_deck, side_csv, side_json,
+                        springs_csv, springs_json, write_atomic)
 from sandbox.render.gif import GifSettings, gif_bytes
 from sandbox.render.plots import side_impact_png
+from sandbox.render.springs import gif_bytes as springs_gif
+from sandbox.render.springs import springs_png
 
 EXIT_INPUT = 2
 
@@ -77,13 +86,16 @@ def _side_parser(sub) -> None:
                         help="occupant-wall friction coefficient [0, 10] (default 0)")
     engine.add_argument("--occupant-radius", metavar="IN",
                         help="radius of the occupant's circle [in] (default 2; --walls contact)")
+    _gif_arguments(p, fps="500", speed="0.05")
+    p.set_defaults(run=_run_side)
+
+
+def _gif_arguments(p, *, fps: str, speed: str) -> None:
     gif = p.add_argument_group("animation")
     gif.add_argument("--gif-size", metavar="WxH", default="640x480", help="frame size [px] (640x480)")
-    gif.add_argument("--gif-fps", metavar="N", default="500",
-                     help="frames per simulated second (500)")
-    gif.add_argument("--gif-speed", metavar="X", default="0.05",
-                     help="playback speed, simulated seconds per second (0.05: 20x slow motion)")
-    p.set_defaults(run=_run_side)
+    gif.add_argument("--gif-fps", metavar="N", default=fps, help=f"frames per simulated second ({fps})")
+    gif.add_argument("--gif-speed", metavar="X", default=speed,
+                     help=f"playback speed, simulated seconds per second ({speed})")
 
 
 def _changes(args) -> dict[str, str]:
@@ -160,6 +172,96 @@ def _title(args, result) -> str:
     return f"{name}  ({result.mode}, {result.method})"
 
 
+SPRINGS_HELP = """\
+Run the lumped-mass, nonlinear-spring program of Part II (RMN12) on a deck
+and print its output in the layout of Fig. II-8.
+
+DECK is a TOML file (*.toml: title, units, [control] dt t_stop print_every,
+[[mass]] id mass x0 v0, [[spring]] id from to rate yield delay, [[force]]
+mass value [time]) or a text file of RMN12's DATA statements as the report
+prints them, with optional lines E(J) = value for a constant force on mass J.
+Mass 0 is the wall.  The program converts no units: results are in the
+deck's.  Results are in the ground frame; a network free of the wall has its
+rigid-body velocity in the JSON.
+"""
+
+
+def _springs_parser(sub) -> None:
+    p = sub.add_parser("springs", help="masses and nonlinear springs (Part II, RMN12)",
+                       description=SPRINGS_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("deck", metavar="DECK", help="TOML deck or RMN12 DATA statements")
+    p.add_argument("--engine", choices=("reference", "pymunk"), default="reference",
+                   help="reference: the numpy solver (default); pymunk: the Pymunk engine")
+    p.add_argument("--scheme", choices=SCHEMES,
+                   help="engine integration: report (RMN12's, the default) or pymunk (Pymunk's own)")
+    p.add_argument("--dt", metavar="T", help="integration step (the deck's T)")
+    p.add_argument("--stop", metavar="T", help="stop time (the deck's T2)")
+    p.add_argument("--print-every", metavar="N", help="print every N-th step (the deck's R2)")
+    p.add_argument("--every-step", action="store_true", help="print and write every step")
+    p.add_argument("--csv", metavar="FILE", help="write time, x/v/a of every mass, force/xrel of every spring")
+    p.add_argument("--json", metavar="FILE", help="write peaks, deflections, separation, restitution")
+    p.add_argument("--gif", metavar="FILE", help="write an animation of the masses and springs")
+    p.add_argument("--png", metavar="FILE", help="write time histories and force-deflection loops")
+    p.add_argument("--quiet", action="store_true", help="do not print the Fig. II-8 output")
+    _gif_arguments(p, fps="100", speed="0.25")
+    p.set_defaults(run=_run_springs)
+
+
+def _control(args) -> dict:
+    """--dt, --stop, --print-every as deck control data, validated as the deck validates them."""
+    out = {}
+    for flag, name, kind in (("--dt", "dt", float), ("--stop", "t_stop", float),
+                             ("--print-every", "print_every", int)):
+        text = getattr(args, name if name != "t_stop" else "stop")
+        if text is not None:
+            try:
+                out[name] = kind(text)
+            except ValueError:
+                raise InputError(f"{flag} {text!r} is not a {'whole ' if kind is int else ''}number") from None
+    return out
+
+
+def _run_springs(args) -> int:
+    with warnings.catch_warnings():  # a coarse step is reported below, once
+        warnings.simplefilter("ignore", StepWarning)
+        deck = load_spring_deck(args.deck)
+        control = _control(args)
+        if control:
+            deck = deck.with_control(**control)
+    if args.engine == "reference" and args.scheme:
+        raise InputError("--scheme is an engine option; add --engine pymunk")
+    gif = _gif_settings(args)
+    check_outputs([("--csv", args.csv, "csv"), ("--json", args.json, "json"),
+                   ("--gif", args.gif, "gif"), ("--png", args.png, "png")], inputs=[args.deck])
+    for message in deck.warnings:
+        sys.stderr.write(f"crash-sandbox springs: warning: {message}\n")
+    steps = args.every_step or bool(args.gif or args.png)
+    record = "steps" if steps else "print"
+    if args.engine == "reference":
+        result = simulate_springs(deck, record=record)
+    else:
+        result = simulate_springs_engine(deck, scheme=args.scheme or "report", record=record)
+    rows = result if args.every_step or not steps else _print_rows(result, deck.print_every)
+    if not args.quiet:
+        sys.stdout.write(springs_report(rows))
+    if args.csv:
+        write_atomic(args.csv, springs_csv(rows))
+    if args.json:
+        write_atomic(args.json, springs_json(result))
+    if args.png:
+        write_atomic(args.png, springs_png(result, title=deck.title or args.deck))
+    if gif:
+        write_atomic(args.gif, springs_gif(result, 0, gif))
+    return 0
+
+
+def _print_rows(result, every: int):
+    """The print rows (every `every`-th step, from t = 0) of a result recorded at every step."""
+    keep = slice(None, None, every)
+    return dataclasses.replace(result, t=result.t[keep], x=result.x[:, keep], v=result.v[:, keep],
+                               a=result.a[:, keep], force=result.force[:, keep], xrel=result.xrel[:, keep])
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="crash-sandbox",
@@ -168,6 +270,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
                                 parser_class=_Parser)
     _side_parser(sub)
+    _springs_parser(sub)
     return parser
 
 

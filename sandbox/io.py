@@ -22,6 +22,8 @@ from reference.side_impact import events
 from reference.side_impact.deck import Deck, DeckError, parse_toml
 from reference.side_impact.printout import TABLE_COLUMNS, table_columns
 from reference.side_impact.result import SideImpactResult
+from reference.springs.deck import SpringDeck
+from reference.springs.runner import SpringResult
 
 FORMAT_TAG = "crash-sandbox"
 """Key that marks a JSON file as written by this program."""
@@ -44,8 +46,28 @@ def load_side_input(path: str | os.PathLike) -> tuple[Deck, dict | None]:
     stay flat ``name = value`` pairs.
     """
     path = Path(path)
+    text = _read_text(path)
+    if path.suffix.lower() != ".toml":
+        return Deck.from_ctdvf1(text, source=str(path)), None
+    data = parse_toml(text, str(path))
+    engine = data.pop("engine", None)
+    if engine is not None and not isinstance(engine, dict):
+        raise DeckError(f"{path}: engine = {engine!r} must be a table [engine]")
+    return Deck.from_toml_data(data, str(path)), engine
+
+
+def load_spring_deck(path: str | os.PathLike) -> SpringDeck:
+    """A spring network from a TOML file or a text file of RMN12 DATA statements."""
+    path = Path(path)
+    text = _read_text(path)
+    if path.suffix.lower() == ".toml":
+        return SpringDeck.from_toml(text, source=str(path))
+    return SpringDeck.from_data(text, source=str(path))
+
+
+def _read_text(path: Path) -> str:
     try:
-        text = path.read_text(encoding="utf-8")
+        return path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise InputError(f"deck file {path} does not exist") from None
     except IsADirectoryError:
@@ -54,13 +76,6 @@ def load_side_input(path: str | os.PathLike) -> tuple[Deck, dict | None]:
         raise DeckError(f"deck file {path} is not a text file") from None
     except OSError as exc:
         raise InputError(f"deck file {path} cannot be read: {exc.strerror}") from None
-    if path.suffix.lower() != ".toml":
-        return Deck.from_ctdvf1(text, source=str(path)), None
-    data = parse_toml(text, str(path))
-    engine = data.pop("engine", None)
-    if engine is not None and not isinstance(engine, dict):
-        raise DeckError(f"{path}: engine = {engine!r} must be a table [engine]")
-    return Deck.from_toml_data(data, str(path)), engine
 
 
 def sniff_kind(path: Path) -> str | None:
@@ -162,6 +177,39 @@ def side_csv(result: SideImpactResult, i: int = 0) -> str:
         writer.writerow([cols[name][r] if name == "event" else repr(float(cols[name][r]))
                          for name in names])
     return out.getvalue()
+
+
+def springs_csv(result: SpringResult, i: int = 0) -> str:
+    """Network i's rows as CSV: time_s, then x_j, v_j, a_j of every mass j and force_i,
+    xrel_i of every spring i, in the deck's units (ground frame)."""
+    n_masses, n_springs = result.x.shape[2], result.force.shape[2]
+    names = ["time_s"] + [f"{q}_{j + 1}" for j in range(n_masses) for q in ("x", "v", "a")]
+    names += [f"{q}_{s + 1}" for s in range(n_springs) for q in ("force", "xrel")]
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(names)
+    for r, t in enumerate(result.t):
+        row = [t]
+        for j in range(n_masses):
+            row += [result.x[i, r, j], result.v[i, r, j], result.a[i, r, j]]
+        for s in range(n_springs):
+            row += [result.force[i, r, s], result.xrel[i, r, s]]
+        writer.writerow([repr(float(v)) for v in row])
+    return out.getvalue()
+
+
+def springs_json(result: SpringResult, i: int = 0) -> str:
+    """Network i's summary (peaks, deflections, separation, restitution) and its deck as JSON."""
+    deck = result.deck
+    data = {FORMAT_TAG: "spring network summary", **result.summary_dict(i),
+            "deck": {"title": deck.title, "units": deck.units,
+                     "control": {"dt": deck.dt, "t_stop": deck.t_stop, "print_every": deck.print_every},
+                     "masses": [vars(m) for m in deck.masses],
+                     "springs": [{"id": s.id, "from": s.i, "to": s.j, "rate": s.rate,
+                                  "yield": s.yield_force, "delay": s.delay} for s in deck.springs],
+                     "forces": [{"mass": f.mass, "value": list(f.value), "time": list(f.time)}
+                                for f in deck.forces]}}
+    return json.dumps(data, indent=2, allow_nan=False) + "\n"
 
 
 def side_json(result: SideImpactResult, i: int = 0) -> str:

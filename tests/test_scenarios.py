@@ -28,3 +28,16 @@ def test_unknown_scenario_is_refused():
     proc = subprocess.run([sys.executable, str(ROOT / "scenarios" / "side_impact.py"), "nope"],
                           capture_output=True, text=True, env={"PYTHONPATH": str(ROOT)})
     assert proc.returncode == 2 and "unknown scenario 'nope'" in proc.stderr
+
+
+def test_spring_problems_script(tmp_path):
+    script = ROOT / "scenarios" / "springs" / "run.py"
+    proc = subprocess.run([sys.executable, str(script), "problem5", "problem2", "--out", str(tmp_path)],
+                          capture_output=True, text=True,
+                          env={"PYTHONPATH": str(ROOT), "SDL_VIDEODRIVER": "dummy", "PATH": "/usr/bin:/bin"})
+    assert proc.returncode == 0, proc.stderr
+    summary = json.loads((tmp_path / "problem5.json").read_text())
+    assert summary["springs"][0]["restitution"] > 0.4  # run past separation
+    assert "RIGID BODY VELOCITY" not in (tmp_path / "problem2.txt").read_text()  # tied to the wall
+    for kind, magic in (("gif", b"GIF8"), ("png", b"\x89PNG")):
+        assert (tmp_path / f"problem5.{kind}").read_bytes()[:4] == magic

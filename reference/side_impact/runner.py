@@ -7,12 +7,11 @@ numpy pass, and scenario i of a batch is exactly the single run of deck i.
 
 from __future__ import annotations
 
-import os
 from collections.abc import Sequence
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
+from reference.batching import run_chunked
 from reference.side_impact.deck import INDEX, Deck, DeckBatch, as_batch
 from reference.side_impact.integrator import ctvdyn_step
 from reference.side_impact.modes import DEFAULT_MODE, law_set
@@ -100,16 +99,9 @@ def simulate(decks: Deck | DeckBatch | Sequence[Deck], *, dt: float | None = Non
     law_set(mode)
     batch = with_overrides(decks, dt=dt, t_stop=t_stop, print_period=print_period)
     values = batch.as_array()
-    n = values.shape[1]
-    chunks = [slice(i, min(i + CHUNK, n)) for i in range(0, n, CHUNK)]
-
-    def run(part: slice) -> SideImpactResult:
-        return _run(values[:, part], batch.identification, mode, method, record)
-
-    if len(chunks) == 1:
-        return run(chunks[0])
-    with ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1) as pool:
-        return SideImpactResult.concatenate(list(pool.map(run, chunks)))
+    parts = run_chunked(lambda part: _run(values[:, part], batch.identification, mode, method, record),
+                        values.shape[1], CHUNK, workers)
+    return parts[0] if len(parts) == 1 else SideImpactResult.concatenate(parts)
 
 
 def _run(values: np.ndarray, identification: tuple, mode: str, method: str,

@@ -54,7 +54,6 @@ PALETTE: dict[str, tuple[int, int, int]] = {
     "event": (117, 80, 123),
 }
 INDEX = {name: i for i, name in enumerate(PALETTE)}
-_PALETTE_BYTES = bytes(np.array(list(PALETTE.values()), dtype=np.uint8).ravel())
 
 FRONT_OVERHANG, REAR_OVERHANG = 0.30, 0.40
 """Drawn overhangs, as fractions of vehicle 1's wheelbase (an assumption)."""
@@ -312,10 +311,14 @@ def _readouts(surface, scene: SideImpactScene, font, big, t, r, col) -> None:
     surface.blit(scale_text, (10, scene.settings.height - 14 - scale_text.get_height()))
 
 
+def encode(stack: np.ndarray, palette: dict[str, tuple[int, int, int]], settings: GifSettings) -> bytes:
+    """Palette frames (n, height, width) as a looping GIF, without re-quantising."""
+    colours = bytes(np.array(list(palette.values()), dtype=np.uint8).ravel())
+    return iio.imwrite("<bytes>", stack, extension=".gif", plugin="pillow", mode="P", palette=colours,
+                       duration=int(round(settings.frame_ms)), loop=0, optimize=False)
+
+
 def gif_bytes(result: SideImpactResult, i: int = 0, settings: GifSettings | None = None) -> bytes:
     """The animation of scenario i as GIF bytes (palette frames, looping)."""
     settings = settings or GifSettings()
-    stack = frames(result, i, settings)
-    return iio.imwrite("<bytes>", stack, extension=".gif", plugin="pillow", mode="P",
-                       palette=_PALETTE_BYTES, duration=int(round(settings.frame_ms)), loop=0,
-                       optimize=False)
+    return encode(frames(result, i, settings), PALETTE, settings)

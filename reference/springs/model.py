@@ -1,0 +1,160 @@
+"""The spring network of RMN12: masses on one coordinate joined by springs.
+
+State arrays have shape (J1, N): J1 masses of N networks of one topology (a
+batch), each row contiguous over the batch; mass 0, the wall, is not in them
+(it never moves).  Springs have shape (I1, N).  Results turn the batch axis
+to the front.  Coordinates are measured from each mass's initial
+position; a positive velocity moves a mass towards higher-numbered ones
+(Fig. II-1).  When no spring touches the wall the network moves freely and,
+as RMN12 does (lines 330-430), its state is carried in the frame of the
+centre of mass, which moves at the rigid-body velocity R5.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from reference.springs.deck import SpringDeck
+from reference.springs.laws import spring_force
+
+
+class SpringBatch:
+    """N networks sharing one topology, with their parameters as arrays.
+
+    Parameters
+    ----------
+    deck : SpringDeck
+        The topology, control data and default parameters.
+    overrides : dict of array_like, optional
+        Per-network values, given (N, J1): ``mass``, ``x0``, ``v0``; or (N, I1):
+        ``rate``, ``yield_force``, ``delay``.  Each must be positive where the
+        deck's must be.  They are held transposed, (J1, N) and (I1, N).
+    """
+
+    def __init__(self, deck: SpringDeck, n: int = 1, **overrides):
+        self.deck = deck
+        masses = sorted(deck.masses, key=lambda m: m.id)
+        springs = sorted(deck.springs, key=lambda s: s.id)
+        defaults = {
+            "mass": [m.mass for m in masses], "x0": [m.x0 for m in masses],
+            "v0": [m.v0 for m in masses], "rate": [s.rate for s in springs],
+            "yield_force": [s.yield_force for s in springs], "delay": [s.delay for s in springs],
+        }
+        unknown = sorted(set(overrides) - set(defaults))
+        if unknown:
+            raise ValueError(f"unknown batch parameter {unknown[0]!r}; valid: {', '.join(defaults)}")
+        self.params = {}
+        for name, default in defaults.items():
+            value = np.asarray(overrides.get(name, default), dtype=np.float64)
+            self.params[name] = np.ascontiguousarray(np.broadcast_to(value, (n, len(default))).T)
+        for name in ("mass", "rate", "yield_force"):
+            bad = ~(self.params[name] > 0) | ~np.isfinite(self.params[name])
+            if bad.any():
+                raise ValueError(f"batch parameter {name} must be finite and > 0 "
+                                 f"(network {np.argwhere(bad)[0][1]})")
+        if (self.params["delay"] < 0).any():
+            raise ValueError("batch parameter delay must be >= 0")
+        self.n = n
+        self.from_mass = np.array([s.i for s in springs])
+        self.to_mass = np.array([s.j for s in springs])
+        self.reach = self.params["yield_force"] / self.params["rate"]  # S(I,1), RMN12 500
+        self.constant_force = np.zeros((len(masses), n))
+        self.tables = []
+        for f in deck.forces:
+            if f.time:
+                self.tables.append(f)
+            else:
+                self.constant_force[f.mass - 1] += f.value[0]
+
+    @classmethod
+    def of(cls, decks: SpringDeck | Sequence[SpringDeck]) -> SpringBatch:
+        """A batch of decks that share their topology, control data and force tables."""
+        if isinstance(decks, SpringDeck):
+            return cls(decks)
+        decks = list(decks)
+        first = decks[0]
+        key = _topology(first)
+        for d in decks[1:]:
+            if _topology(d) != key:
+                raise ValueError("a spring batch needs one topology, control data and force tables")
+        batch = cls(first, len(decks), **{
+            "mass": [[m.mass for m in sorted(d.masses, key=lambda m: m.id)] for d in decks],
+            "x0": [[m.x0 for m in sorted(d.masses, key=lambda m: m.id)] for d in decks],
+            "v0": [[m.v0 for m in sorted(d.masses, key=lambda m: m.id)] for d in decks],
+            "rate": [[s.rate for s in sorted(d.springs, key=lambda s: s.id)] for d in decks],
+            "yield_force": [[s.yield_force for s in sorted(d.springs, key=lambda s: s.id)] for d in decks],
+            "delay": [[s.delay for s in sorted(d.springs, key=lambda s: s.id)] for d in decks],
+        })
+        batch.constant_force = np.concatenate([SpringBatch(d).constant_force for d in decks], axis=1)
+        return batch
+
+    def subset(self, part: slice) -> SpringBatch:
+        """Networks `part` of the batch."""
+        other = SpringBatch(self.deck, len(range(*part.indices(self.n))),
+                            **{name: value[:, part].T for name, value in self.params.items()})
+        other.constant_force = self.constant_force[:, part]
+        return other
+
+    def with_control(self, **control) -> SpringBatch:
+        """The same networks with other control data (dt, t_stop, print_every)."""
+        other = SpringBatch(self.deck.with_control(**control), self.n,
+                            **{name: value.T for name, value in self.params.items()})
+        other.constant_force = self.constant_force
+        return other
+
+    # -- the state --------------------------------------------------------------
+    def rigid_body_velocity(self) -> np.ndarray:
+        """R5 (RMN12 340-380): the centre of mass's velocity if no spring touches the wall, else 0."""
+        if self.deck.has_wall:
+            return np.zeros(self.n)
+        m, v = self.params["mass"], self.params["v0"]
+        momentum = np.zeros(self.n)
+        total = np.zeros(self.n)
+        for j in range(m.shape[0]):  # RMN12 340-370, in mass order
+            total += m[j]
+            momentum += m[j] * v[j]
+        return momentum / total
+
+    def external_force(self, t: float) -> np.ndarray:
+        """F(J) at time t (RMN12 1450-1480 and the inserted statements), (J1, N)."""
+        if not self.tables:
+            return self.constant_force
+        force = self.constant_force.copy()
+        for f in self.tables:
+            force[f.mass - 1] += f.at(t)
+        return force
+
+    def deflections(self, x: np.ndarray) -> np.ndarray:
+        """U = X(N(I,2)) - X(N(I,1)) of every spring (RMN12 1070-1100), (I1, N)."""
+        padded = np.concatenate([np.zeros((1, x.shape[1])), x])  # X(0) = 0, the wall
+        return padded[self.to_mass] - padded[self.from_mass]
+
+    def spring_forces(self, x: np.ndarray, offset: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Force and new offset of every spring at displacements x (RMN12 1060-1280), and the
+        deflections: each (I1, N) for x (J1, N)."""
+        u = self.deflections(x)
+        p = self.params
+        force, offset = spring_force(u, offset, p["rate"], p["yield_force"], p["delay"], self.reach)
+        return force, offset, u
+
+    def accelerations(self, force: np.ndarray, t: float) -> np.ndarray:
+        """A(J) = (sum of spring forces + F(J)) / M(J) (RMN12 1310-1430), (J1, N).
+
+        Each spring adds its force to the lower end ("from", N(I,1)) and
+        subtracts it from the upper end, in spring order as H(., J) lists them.
+        """
+        n_masses = self.params["mass"].shape[0]
+        padded = np.zeros((n_masses + 1, force.shape[1]))  # row 0: the wall
+        for s in range(force.shape[0]):
+            padded[self.from_mass[s]] += force[s]  # RMN12 1390
+            padded[self.to_mass[s]] -= force[s]  # RMN12 1370
+        total = padded[1:] + self.external_force(t)
+        total /= self.params["mass"]  # RMN12 1420
+        return total
+
+
+def _topology(deck: SpringDeck):
+    return ([(s.id, s.i, s.j) for s in sorted(deck.springs, key=lambda s: s.id)], deck.n_masses,
+            deck.dt, deck.t_stop, deck.print_every, [(f.mass, f.time) for f in deck.forces if f.time])
