@@ -58,3 +58,18 @@ def deg_from_rad(angle_rad):
 def lb_per_rad_from_lb_per_deg(stiffness_lb_deg):
     """Tire cornering stiffness [lb/rad] from [lb/deg] (CTDVIN 480)."""
     return stiffness_lb_deg * DEG_PER_RAD
+
+
+FORCE_IN_LB = {"lb": 1.0, "kip": 1000.0, "N": 0.22480894387, "kN": 224.80894387}
+"""Forces [lb] per unit of each force unit a frame may be given in."""
+LENGTH_IN_IN = {"in": 1.0, "ft": 12.0, "mm": 1 / 25.4, "m": 1 / 0.0254}
+"""Lengths [in] per unit of each length unit a frame may be given in."""
+
+
+def force_length_scales(units: str) -> tuple[float, float]:
+    """(lb per force unit, in per length unit) of a ``"force-length"`` units name, e.g. "kip-in"."""
+    force, sep, length = units.partition("-")
+    if not sep or force not in FORCE_IN_LB or length not in LENGTH_IN_IN:
+        raise ValueError(f"units = {units!r} is unknown; valid: FORCE-LENGTH with FORCE one of "
+                         f"{', '.join(FORCE_IN_LB)} and LENGTH one of {', '.join(LENGTH_IN_IN)}")
+    return FORCE_IN_LB[force], LENGTH_IN_IN[length]

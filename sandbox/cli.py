@@ -20,8 +20,11 @@ from reference.springs import simulate as simulate_springs
 from reference.springs.printout import report_text as springs_report
 from sandbox.engine import SCHEMES, WALLS, EngineOptions, simulate_engine
 from sandbox.engine.springs import simulate_springs_engine
-from sandbox.io import (InputError, check_outputs, load_side_input, load_spring_deck, side_csv, side_json,
-                        springs_csv, springs_json, write_atomic)
+from reference.frames import analyse as analyse_frame
+from reference.frames.crush import CrushCurve
+from sandbox.io import (InputError, check_outputs, frame_csv, frame_json, load_frame, load_side_input,
+                        load_spring_deck, side_csv, side_json, springs_csv, springs_json, write_atomic)
+from sandbox.render.frames import frame_gif, frame_png
 from sandbox.render.gif import GifSettings, gif_bytes
 from sandbox.render.plots import side_impact_png
 from sandbox.render.springs import gif_bytes as springs_gif
@@ -262,6 +265,76 @@ def _print_rows(result, every: int):
                                a=result.a[:, keep], force=result.force[:, keep], xrel=result.xrel[:, keep])
 
 
+FRAME_HELP = """\
+Limit analysis of a planar frame (Part I): the elastic-plastic, hinge-by-hinge
+analysis from the first plastic hinge to collapse under a proportional
+reference load.  FRAME is a TOML file: units = "kip-in" (FORCE-LENGTH, FORCE
+lb, kip, N or kN, LENGTH in, ft, mm or m), [[node]] id x y [hinge],
+[[member]] id i j E A I Mp [release_i release_j], [[support]] node fix,
+[[load]] node fx fy mz, [control] node dof (x, y or rz).
+"""
+
+
+def _frame_parser(sub) -> None:
+    p = sub.add_parser("frame", help="limit analysis of planar frames (Part I)", description=FRAME_HELP,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("frame", metavar="FRAME", help="frame file (TOML)")
+    p.add_argument("--angle", metavar="DEG", help="turn the reference load by DEG degrees "
+                   "(counterclockwise), as the report varies the impact direction")
+    p.add_argument("--json", metavar="FILE", help="write load factors, stiffness, hinges, curve, crush curve")
+    p.add_argument("--csv", metavar="FILE", help="write the load-deflection curve")
+    p.add_argument("--png", metavar="FILE", help="write the frame, its collapse mechanism and the curve")
+    p.add_argument("--gif", metavar="FILE", help="write the hinges forming as the load grows")
+    p.add_argument("--crush", metavar="FILE", help="write the force-deflection curve as a crush "
+                   "characteristic (TOML, lb and in) for the spring and side-impact programs")
+    p.add_argument("--quiet", action="store_true", help="do not print the summary")
+    _gif_arguments(p, fps="25", speed="1")
+    p.set_defaults(run=_run_frame)
+
+
+def _run_frame(args) -> int:
+    frame = load_frame(args.frame)
+    if args.angle is not None:
+        try:
+            angle = float(args.angle)
+        except ValueError:
+            raise InputError(f"--angle {args.angle!r} is not a number (degrees)") from None
+        frame = frame.rotated(angle)
+    gif = _gif_settings(args)
+    check_outputs([("--json", args.json, "json"), ("--csv", args.csv, "csv"), ("--png", args.png, "png"),
+                   ("--gif", args.gif, "gif"), ("--crush", args.crush, "text")], inputs=[args.frame])
+    result = analyse_frame(frame)
+    if not args.quiet:
+        sys.stdout.write(frame_summary(result))
+    if args.json:
+        write_atomic(args.json, frame_json(result))
+    if args.csv:
+        write_atomic(args.csv, frame_csv(result))
+    if args.png:
+        write_atomic(args.png, frame_png(result))
+    if gif:
+        write_atomic(args.gif, frame_gif(result, gif))
+    if args.crush:
+        write_atomic(args.crush, CrushCurve.from_result(result).to_toml())
+    return 0
+
+
+def frame_summary(result) -> str:
+    """The analysis as a few lines of text."""
+    u = result.frame.units or "consistent units"
+    lines = [f"{result.frame.title}  ({u})",
+             f"initial stiffness        {result.initial_stiffness:.6g} (force per unit control deflection)",
+             f"first hinge load factor  {result.first_hinge_load_factor:.6g}",
+             f"collapse load factor     {result.collapse_load_factor:.6g}" if result.collapse_load_factor
+             else "collapse load factor     none (no mechanism forms under this load)",
+             "", f"{'order':>5} {'member':>6} {'end':>3} {'node':>5} {'load factor':>12} {'rotation':>12}"]
+    for h in result.hinges:
+        note = "" if h.active else "  (unloaded, closed)"
+        lines.append(f"{h.order:>5} {h.member:>6} {h.end:>3} {h.node:>5} {h.load_factor:>12.6g} "
+                     f"{h.rotation:>12.4e}{note}")
+    return "\n".join(lines) + "\n"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="crash-sandbox",
@@ -271,6 +344,7 @@ def build_parser() -> argparse.ArgumentParser:
                                 parser_class=_Parser)
     _side_parser(sub)
     _springs_parser(sub)
+    _frame_parser(sub)
     return parser
 
 

@@ -18,6 +18,9 @@ import tempfile
 from collections.abc import Iterable
 from pathlib import Path
 
+from reference.frames.analysis import FrameResult
+from reference.frames.crush import CrushCurve
+from reference.frames.frame import Frame
 from reference.side_impact import events
 from reference.side_impact.deck import Deck, DeckError, parse_toml
 from reference.side_impact.printout import TABLE_COLUMNS, table_columns
@@ -76,6 +79,39 @@ def _read_text(path: Path) -> str:
         raise DeckError(f"deck file {path} is not a text file") from None
     except OSError as exc:
         raise InputError(f"deck file {path} cannot be read: {exc.strerror}") from None
+
+
+def load_frame(path: str | os.PathLike) -> Frame:
+    """A frame from a TOML file."""
+    path = Path(path)
+    return Frame.from_toml(_read_text(path), source=str(path))
+
+
+def frame_json(result: FrameResult) -> str:
+    """A limit analysis's summary: load factors, stiffness, hinges, curve, and the crush
+    characteristic in lb and in."""
+    data = {FORMAT_TAG: "frame limit analysis", **result.summary_dict()}
+    if result.frame.units:
+        try:
+            curve = CrushCurve.from_result(result)
+        except ValueError:
+            curve = None
+        if curve is not None:
+            k, g = curve.bilinear()
+            data["crush_curve_lb_in"] = {"deflection": list(curve.deflection), "force": list(curve.force),
+                                         "stiffness_lb_per_in": k, "limit_lb": g}
+    return json.dumps(data, indent=2, allow_nan=False) + "\n"
+
+
+def frame_csv(result: FrameResult) -> str:
+    """The load-deflection curve: control deflection, load factor, force (the load factor
+    times the resultant reference force), in the frame's units."""
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(["control_deflection", "load_factor", "force"])
+    for d, lam in result.curve:
+        writer.writerow([repr(float(d)), repr(float(lam)), repr(float(lam * result.load_scale))])
+    return out.getvalue()
 
 
 def sniff_kind(path: Path) -> str | None:

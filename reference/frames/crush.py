@@ -1,0 +1,94 @@
+"""A frame's load-deflection curve as a crush characteristic for the other two programs.
+
+`CrushCurve` is the piecewise-linear force-deflection curve of a limit
+analysis (force = load factor times the resultant reference force, against
+the control deflection), in lb and in, ending on the collapse plateau.  It
+becomes:
+
+- RMN12 springs (`springs`): parallel elasto-perfectly-plastic springs whose
+  sum is the curve for monotonic loading -- exact for a softening curve,
+  which a frame's always is (every hinge lowers the stiffness): the spring
+  for a breakpoint d_k has the rate the slope loses there and yields at d_k;
+- a side-impact crush law (`bilinear`): the initial stiffness and the
+  collapse force, the two numbers the Sec. 3.3 characteristic takes (deck
+  lines 20-23).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from reference import units as unit_conversion
+from reference.frames.analysis import FrameResult
+from reference.side_impact.deck import DeckError, parse_toml
+from reference.springs.deck import Spring
+
+
+@dataclass(frozen=True)
+class CrushCurve:
+    """Force [lb] against crush [in], piecewise linear from (0, 0); constant past the last point."""
+
+    deflection: tuple[float, ...]
+    force: tuple[float, ...]
+    source: str = ""
+
+    def __post_init__(self) -> None:
+        d, f = np.asarray(self.deflection, float), np.asarray(self.force, float)
+        if len(d) < 2 or len(d) != len(f) or d[0] != 0 or f[0] != 0:
+            raise DeckError("a crush curve needs two or more points, starting at (0, 0)")
+        if not (np.isfinite(d).all() and np.isfinite(f).all()) or (np.diff(d) <= 0).any() or (f < 0).any():
+            raise DeckError("a crush curve's deflections must increase and its forces be >= 0")
+
+    @classmethod
+    def from_result(cls, result: FrameResult, plateau: float = 2.0) -> CrushCurve:
+        """The analysis curve in lb and in, continued on the collapse plateau to `plateau`
+        times the collapse deflection."""
+        frame = result.frame
+        lb, inch = unit_conversion.force_length_scales(frame.units)
+        d = np.abs(result.curve[:, 0]) * inch
+        f = result.curve[:, 1] * result.load_scale * lb
+        keep = np.r_[True, np.diff(d) > 1e-12 * max(d.max(), 1e-300)]
+        d, f = d[keep], f[keep]
+        if result.collapse_load_factor is not None:
+            d, f = np.r_[d, plateau * d[-1]], np.r_[f, f[-1]]
+        return cls(tuple(d.tolist()), tuple(f.tolist()), source=frame.title)
+
+    def slopes(self) -> np.ndarray:
+        return np.diff(self.force) / np.diff(self.deflection)
+
+    def at(self, crush) -> np.ndarray:
+        """Force [lb] at crush [in] (held past the last point)."""
+        return np.interp(crush, self.deflection, self.force)
+
+    def bilinear(self) -> tuple[float, float]:
+        """(stiffness [lb/in], limit [lb]) for the side impact's crush law (Sec. 3.3)."""
+        return float(self.slopes()[0]), float(max(self.force))
+
+    def springs(self, i: int, j: int, first_id: int = 1) -> tuple[Spring, ...]:
+        """Parallel RMN12 springs from mass i to mass j whose sum is the curve when j moves
+        towards i (compression); a last rising slope is an elastic spring (yield 1e30), a
+        rising kink a delayed spring."""
+        s = np.r_[self.slopes(), 0.0]  # constant past the last point
+        out = []
+        for k, d in enumerate(self.deflection[1:]):
+            change = s[k] - s[k + 1]
+            if change > 0:  # softening at d: elasto-plastic spring yielding there
+                out.append(Spring(first_id + len(out), i, j, change, change * d))
+            elif change < 0:  # stiffening at d: a spring that engages after a delay d
+                out.append(Spring(first_id + len(out), i, j, -change, 1e30, d))
+        return tuple(out)
+
+    def to_toml(self) -> str:
+        """The curve as TOML (a [crush] table in lb and in)."""
+        return (f'[crush]\nsource = "{self.source}"\nunits = "lb-in"\n'
+                f"deflection = {list(self.deflection)!r}\nforce = {list(self.force)!r}\n")
+
+    @classmethod
+    def from_toml(cls, text: str, source: str = "crush curve") -> CrushCurve:
+        data = parse_toml(text, source).get("crush")
+        if not isinstance(data, dict) or data.get("units") != "lb-in":
+            raise DeckError(f"{source}: needs a [crush] table with units = \"lb-in\", deflection and force")
+        return cls(tuple(data["deflection"]), tuple(data["force"]), source=str(data.get("source", "")))
+

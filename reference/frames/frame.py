@@ -1,0 +1,202 @@
+"""A planar frame for limit analysis (Part I) as validated data.
+
+Nodes (x, y; optionally a pin joint, ``hinge = true``, where every member
+end is free to rotate), members (end nodes, E, A, I, plastic moment Mp, and
+optional end releases), supports (which of x, y, rz are fixed), the
+reference load (forces and moments at nodes, scaled by the load factor) and
+the control degree of freedom whose deflection the load-deflection curve
+follows.  All numbers are in one consistent force-length unit system named
+by ``units`` (``"kip-in"``: kips, inches; E in ksi, I in in^4, Mp in kip-in).
+
+A frame is made from TOML (`Frame.from_toml`) or by the builders of
+`reference.frames.builders`; validation happens once, when it is made, and
+a fault raises `DeckError` with a one-line message.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field, replace
+from typing import Mapping
+
+from reference.side_impact.deck import DeckError, parse_toml
+
+DOFS = ("x", "y", "rz")
+"""Degrees of freedom of a node, in order: translations along x and y, rotation about z."""
+
+
+@dataclass(frozen=True)
+class Node:
+    id: int
+    x: float
+    y: float
+    hinge: bool = False
+    """A pin joint: every member end at this node is free to rotate."""
+
+
+@dataclass(frozen=True)
+class Member:
+    id: int
+    i: int
+    j: int
+    E: float
+    A: float
+    I: float
+    Mp: float
+    release_i: bool = False
+    """A permanent pin at end i (no moment)."""
+    release_j: bool = False
+
+
+@dataclass(frozen=True)
+class Support:
+    node: int
+    fix: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Load:
+    node: int
+    fx: float = 0.0
+    fy: float = 0.0
+    mz: float = 0.0
+
+
+@dataclass(frozen=True)
+class Frame:
+    nodes: tuple[Node, ...]
+    members: tuple[Member, ...]
+    supports: tuple[Support, ...]
+    loads: tuple[Load, ...]
+    control: tuple[int, str]
+    """(node, dof) whose deflection the load-deflection curve follows."""
+    units: str = ""
+    title: str = ""
+    node_index: dict = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        for name in ("nodes", "members", "supports", "loads"):
+            object.__setattr__(self, name, tuple(getattr(self, name)))
+        object.__setattr__(self, "control", tuple(self.control))
+        object.__setattr__(self, "node_index", {n.id: k for k, n in enumerate(self.nodes)})
+        validate(self)
+
+    def rotated(self, angle_deg: float) -> Frame:
+        """The frame with every reference force turned by `angle_deg` (counterclockwise);
+        moments unchanged: a change of impact direction, as Part I varies it."""
+        if not math.isfinite(angle_deg) or abs(angle_deg) > 360:
+            raise DeckError(f"angle = {angle_deg!r} deg is out of range; valid range [-360, 360] deg")
+        c, s = math.cos(math.radians(angle_deg)), math.sin(math.radians(angle_deg))
+        loads = tuple(replace(p, fx=c * p.fx - s * p.fy, fy=s * p.fx + c * p.fy) for p in self.loads)
+        return replace(self, loads=loads)
+
+    @classmethod
+    def from_toml(cls, text: str, source: str = "frame") -> Frame:
+        """A frame from TOML: units, title, [[node]], [[member]], [[support]], [[load]], [control]."""
+        data = parse_toml(text, source)
+        known = {"units", "title", "node", "member", "support", "load", "control"}
+        unknown = sorted(set(data) - known)
+        if unknown:
+            raise DeckError(f"{source}: unknown key {unknown[0]!r}; valid: {', '.join(sorted(known))}")
+        for table in ("node", "member", "support", "load"):
+            if not isinstance(data.get(table, []), list):
+                raise DeckError(f"{source}: {table} must be an array of tables [[{table}]]")
+        nodes = [Node(**_entry(e, source, "node", ("id", "x", "y"), ("hinge",)))
+                 for e in data.get("node", [])]
+        members = [Member(**_entry(e, source, "member", ("id", "i", "j", "E", "A", "I", "Mp"),
+                                   ("release_i", "release_j"))) for e in data.get("member", [])]
+        supports = []
+        for e in data.get("support", []):
+            entry = _entry(e, source, "support", ("node", "fix"), ())
+            fix = entry["fix"] if isinstance(entry["fix"], list) else [entry["fix"]]
+            supports.append(Support(entry["node"], tuple(fix)))
+        loads = [Load(**_entry(e, source, "load", ("node",), ("fx", "fy", "mz"))) for e in data.get("load", [])]
+        control = data.get("control")
+        if not isinstance(control, Mapping) or set(control) != {"node", "dof"}:
+            raise DeckError(f"{source}: [control] needs node and dof (one of {', '.join(DOFS)})")
+        return cls(nodes, members, supports, loads, (control["node"], control["dof"]),
+                   units=str(data.get("units", "")), title=str(data.get("title", "")))
+
+    def to_toml(self) -> str:
+        """The frame as TOML in the schema of `from_toml`."""
+        out = [f"units = {json.dumps(self.units)}", f"title = {json.dumps(self.title)}", ""]
+        for n in self.nodes:
+            out.append(f"[[node]]\nid = {n.id}\nx = {n.x!r}\ny = {n.y!r}" + ("\nhinge = true" if n.hinge else ""))
+        for m in self.members:
+            extra = "".join(f"\n{k} = true" for k in ("release_i", "release_j") if getattr(m, k))
+            out.append(f"[[member]]\nid = {m.id}\ni = {m.i}\nj = {m.j}\nE = {m.E!r}\nA = {m.A!r}\n"
+                       f"I = {m.I!r}\nMp = {m.Mp!r}{extra}")
+        for s in self.supports:
+            out.append(f"[[support]]\nnode = {s.node}\nfix = {json.dumps(list(s.fix))}")
+        for p in self.loads:
+            out.append(f"[[load]]\nnode = {p.node}\nfx = {p.fx!r}\nfy = {p.fy!r}\nmz = {p.mz!r}")
+        out.append(f'[control]\nnode = {self.control[0]}\ndof = "{self.control[1]}"')
+        return "\n\n".join(out) + "\n"
+
+
+def _entry(e, source: str, table: str, required: tuple, optional: tuple) -> dict:
+    if not isinstance(e, Mapping):
+        raise DeckError(f"{source}: [[{table}]] entries must be tables")
+    where = f"[[{table}]] {e.get('id', e.get('node', '?'))}"
+    unknown = sorted(set(e) - set(required) - set(optional))
+    if unknown:
+        raise DeckError(f"{source}: {where}: unknown key {unknown[0]!r}; valid: "
+                        f"{', '.join(required + optional)}")
+    missing = [k for k in required if k not in e]
+    if missing:
+        raise DeckError(f"{source}: {where}: {missing[0]!r} is missing")
+    return dict(e)
+
+
+def _positive(value, what: str, unit: str = "") -> None:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
+        raise DeckError(f"{what} = {value!r} {unit}is out of range; valid range (0, inf)".replace("  ", " "))
+
+
+def validate(frame: Frame) -> None:
+    """Check a frame; raise DeckError on the first fault.  (A frame that is a mechanism
+    before any hinge forms is found by the analysis, which needs its stiffness.)"""
+    ids = [n.id for n in frame.nodes]
+    if not ids:
+        raise DeckError("a frame needs nodes")
+    if len(set(ids)) != len(ids):
+        raise DeckError(f"node ids {ids} repeat one")
+    for n in frame.nodes:
+        if not all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in (n.x, n.y)):
+            raise DeckError(f"node {n.id}: x = {n.x!r}, y = {n.y!r} must be finite numbers")
+    mids = [m.id for m in frame.members]
+    if not mids:
+        raise DeckError("a frame needs members")
+    if len(set(mids)) != len(mids):
+        raise DeckError(f"member ids {mids} repeat one")
+    where = {n.id: (n.x, n.y) for n in frame.nodes}
+    for m in frame.members:
+        for end in (m.i, m.j):
+            if end not in where:
+                raise DeckError(f"member {m.id}: node {end!r} does not exist; nodes are {sorted(ids)}")
+        (xi, yi), (xj, yj) = where[m.i], where[m.j]
+        if math.hypot(xj - xi, yj - yi) == 0:
+            raise DeckError(f"member {m.id}: zero length (nodes {m.i} and {m.j} coincide)")
+        for name in ("E", "A", "I", "Mp"):
+            _positive(getattr(m, name), f"member {m.id}: {name}", f"[{frame.units}] " if frame.units else "")
+    for s in frame.supports:
+        if s.node not in where:
+            raise DeckError(f"support on node {s.node!r}: no such node; nodes are {sorted(ids)}")
+        for d in s.fix:
+            if d not in DOFS:
+                raise DeckError(f"support on node {s.node}: unknown dof {d!r}; valid: {', '.join(DOFS)}")
+    if not frame.loads or all(p.fx == 0 and p.fy == 0 and p.mz == 0 for p in frame.loads):
+        raise DeckError("the frame has no load: give at least one [[load]] with fx, fy or mz")
+    for p in frame.loads:
+        if p.node not in where:
+            raise DeckError(f"load on node {p.node!r}: no such node; nodes are {sorted(ids)}")
+        for v in (p.fx, p.fy, p.mz):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                raise DeckError(f"load on node {p.node}: {v!r} is not a finite number")
+    node, dof = frame.control
+    if node not in where:
+        raise DeckError(f"control node {node!r} does not exist; nodes are {sorted(ids)}")
+    if dof not in DOFS:
+        raise DeckError(f"control dof {dof!r} is unknown; valid: {', '.join(DOFS)}")
+
