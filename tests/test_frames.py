@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from reference.frames import Frame, Load, Member, Node, Support, analyse
@@ -119,8 +119,8 @@ def test_collapse_load_is_the_static_theorems(spec):
     """On random frames with random member strengths, the event-to-event collapse load
     equals the linear program of the static theorem (tests/frames_lp.py)."""
     kind, span, height, rise, H, V, factors, bays, storeys = spec
-    if H == 0 and V == 0:
-        return
+    # a load of 1e-48 is zero to the LP solver's tolerances (beams use H as the position only)
+    assume(kind == "beam" or max(H, V) >= 1e-3)
     if kind == "portal":
         f = portal(span, height, S, horizontal=H, vertical=V)
     elif kind == "multi":
