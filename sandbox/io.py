@@ -179,14 +179,16 @@ def check_outputs(outputs: Iterable[tuple[str, str | os.PathLike | None, str]],
                 )
 
 
-def write_atomic(path: str | os.PathLike, data: bytes | str) -> None:
-    """Write `data` to `path` all at once: a temporary file, then an atomic rename."""
+def write_atomic(path: str | os.PathLike, data: bytes | str | Iterable[str]) -> None:
+    """Write `data` (bytes, text, or text in pieces, for a file too large to hold in
+    memory at once) to `path` all at once: a temporary file, then an atomic rename."""
     path = Path(path)
-    payload = data.encode("utf-8") if isinstance(data, str) else data
+    pieces = [data] if isinstance(data, (bytes, str)) else data
     fd, tmp = tempfile.mkstemp(dir=path.resolve().parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, "wb") as fh:
-            fh.write(payload)
+            for piece in pieces:
+                fh.write(piece.encode("utf-8") if isinstance(piece, str) else piece)
             fh.flush()
             os.fsync(fh.fileno())
         os.replace(tmp, path)

@@ -317,53 +317,56 @@ def coerce_ident(value: object) -> float:
     return float(value)
 
 
-def validate(values: np.ndarray) -> None:
-    """Check a (32, N) array of deck values; raise DeckError on the first fault.
-
-    Checks each field's range (NaN and infinities fail it), then the
-    relations between fields: the print period and the stop time are not
-    shorter than the calculation period, the occupant starts inside the car's
-    width (Fig. III-3), and the calculation period resolves the stiffest
-    spring (`stability_limit`).
-    """
-    n = values.shape[1]
-
-    def fail(bad: np.ndarray, name: str, reason: str, valid) -> None:
-        i = int(np.argmax(bad))
-        field = FIELDS[INDEX[name]]
-        where = f"scenario {i}: " if n > 1 else ""
-        raise DeckError(
-            f"{where}{field.label()} = {num(float(values[INDEX[name], i]))} {field.unit} "
-            f"{reason}; valid range {valid(i)}"
-        )
-
+def _checks(values: np.ndarray):
+    """The deck's rules over a (32, N) array: (bad mask, field name, reason, valid range of
+    scenario i).  Each field's range first (NaN and infinities fail it), then the relations
+    between fields: the print period and the stop time are not shorter than the
+    calculation period, the occupant starts inside the car's width (Fig. III-3), and the
+    calculation period resolves the stiffest spring (`stability_limit`)."""
     for k, field in enumerate(FIELDS):
         bad = ~field.contains(values[k])
-        if bad.any():
-            finite = np.isfinite(values[k, int(np.argmax(bad))])
-            fail(bad, field.name, "is out of range" if finite else "is not a finite number",
-                 lambda i, field=field: field.range_text())
+        yield (bad, field.name, lambda i, k=k: "is out of range" if np.isfinite(values[k, i])
+               else "is not a finite number", lambda i, field=field: field.range_text())
     col = {name: values[INDEX[name]] for name in NAMES}
     dt = col["calc_period"]
     half = col["struck_half_width"]
     tol = 1 - 1e-9
-    bad = col["print_period"] < dt * tol
-    if bad.any():
-        fail(bad, "print_period", "is shorter than the calculation period",
-             lambda i: f"[calc_period = {num(dt[i])}, 60] s")
-    bad = col["stop_time"] < dt * tol
-    if bad.any():
-        fail(bad, "stop_time", "is shorter than the calculation period",
-             lambda i: f"[calc_period = {num(dt[i])}, 60] s")
-    bad = np.abs(col["occupant_y"]) >= half
-    if bad.any():
-        fail(bad, "occupant_y", "puts the occupant outside the struck car",
-             lambda i: f"(-struck_half_width, struck_half_width) = ({num(-half[i])}, {num(half[i])}) in")
-    limit = stability_limit(values)
-    bad = dt > limit
-    if bad.any():
-        fail(bad, "calc_period", "is an unstable step for the stiffest spring of this deck",
-             lambda i: f"(0, {num(limit[i])}] s (a tenth of its shortest natural period)")
+    for name in ("print_period", "stop_time"):
+        yield (col[name] < dt * tol, name, lambda i: "is shorter than the calculation period",
+               lambda i: f"[calc_period = {num(dt[i])}, 60] s")
+    yield (np.abs(col["occupant_y"]) >= half, "occupant_y",
+           lambda i: "puts the occupant outside the struck car",
+           lambda i: f"(-struck_half_width, struck_half_width) = ({num(-half[i])}, {num(half[i])}) in")
+    with np.errstate(invalid="ignore", divide="ignore"):
+        limit = stability_limit(values)
+    yield (dt > limit, "calc_period", lambda i: "is an unstable step for the stiffest spring of this deck",
+           lambda i: f"(0, {num(limit[i])}] s (a tenth of its shortest natural period)")
+
+
+def _message(values: np.ndarray, i: int, name: str, reason, valid) -> str:
+    field = FIELDS[INDEX[name]]
+    return (f"{field.label()} = {num(float(values[INDEX[name], i]))} {field.unit} {reason(i)}; "
+            f"valid range {valid(i)}")
+
+
+def validate(values: np.ndarray) -> None:
+    """Check a (32, N) array of deck values; raise DeckError on the first fault (see `_checks`)."""
+    n = values.shape[1]
+    for bad, name, reason, valid in _checks(values):
+        if bad.any():
+            i = int(np.argmax(bad))
+            where = f"scenario {i}: " if n > 1 else ""
+            raise DeckError(where + _message(values, i, name, reason, valid))
+
+
+def invalid_runs(values: np.ndarray) -> dict[int, str]:
+    """Every scenario of a (32, N) array that breaks a rule, with its first fault's message."""
+    found: dict[int, str] = {}
+    for bad, name, reason, valid in _checks(values):
+        for i in np.flatnonzero(bad):
+            if int(i) not in found:
+                found[int(i)] = _message(values, int(i), name, reason, valid)
+    return dict(sorted(found.items()))
 
 
 def stability_limit(values: np.ndarray) -> np.ndarray:
@@ -404,7 +407,7 @@ class DeckBatch:
         if len(identification) not in ID_LENGTHS:
             raise DeckError(f"identification has {len(identification)} numbers; valid: 0, 4 or 5")
         self.identification = tuple(coerce_ident(x) for x in identification)
-        values = np.array(values, dtype=np.float64)
+        values = np.array(values, dtype=np.float64, order="C")  # rows: one field, contiguous
         if values.ndim != 2 or values.shape[0] != N_FIELDS or values.shape[1] < 1:
             raise DeckError(f"a deck batch is a ({N_FIELDS}, N) array with N >= 1, not {values.shape}")
         validate(values)

@@ -285,6 +285,27 @@ def _concat(chunks, width):
     return sel[order], values[order], code[order]
 
 
+_SUMMARY_COLUMNS = (
+    ("occupant_peak_lateral_g", "occupant_peak_lateral", True),
+    ("occupant_peak_lateral_time_s", "occupant_peak_lateral_time", False),
+    ("occupant_first_peak_lateral_g", "occupant_first_peak_lateral", True),
+    ("occupant_first_peak_lateral_time_s", "occupant_first_peak_lateral_time", False),
+    ("occupant_peak_g", "occupant_peak", True),
+    ("occupant_peak_time_s", "occupant_peak_time", False),
+    ("occupant_max_excursion_in", "occupant_max_excursion", False),
+    ("collision_time_s", "collision_time", False),
+    ("separation_time_s", "separation_time", False),
+    ("struck_max_pen_in", "struck_max_pen", False),
+    ("striking_max_pen_in", "striking_max_pen", False),
+    ("struck_peak_decel_g", "struck_peak_acc", True),
+    ("striking_peak_decel_g", "striking_peak_acc", True),
+    ("peak_crush_force_lb", "peak_crush_force", False),
+    ("peak_side_force_lb", "peak_side_force", False),
+    ("peak_restraint_force_lb", "peak_restraint_force", False),
+)
+SUMMARY_KEYS = tuple(key for key, _, _ in _SUMMARY_COLUMNS)
+"""The scalar keys of the side-impact JSON summary, in order (sweeps write them too)."""
+
 STATUS_MESSAGES = {
     0: "The run reached its stop time.",
     -1: "The state became non-finite (NaN or inf) before the stop time.",
@@ -401,30 +422,10 @@ class SideImpactResult:
                 for t, c in zip(self.event_time[e0:e1], self.event_code[e0:e1])]
 
     def summary_columns(self) -> dict[str, np.ndarray]:
-        """The scalar summary keys of the JSON file, in crash units, each (N,).
-
-        Accelerations in g, lengths in in, forces in lb, times in s.
-        """
-        s = self.summary
-        g = units.g_from_in_s2
-        return {
-            "occupant_peak_lateral_g": g(s["occupant_peak_lateral"]),
-            "occupant_peak_lateral_time_s": s["occupant_peak_lateral_time"],
-            "occupant_first_peak_lateral_g": g(s["occupant_first_peak_lateral"]),
-            "occupant_first_peak_lateral_time_s": s["occupant_first_peak_lateral_time"],
-            "occupant_peak_g": g(s["occupant_peak"]),
-            "occupant_peak_time_s": s["occupant_peak_time"],
-            "occupant_max_excursion_in": s["occupant_max_excursion"],
-            "collision_time_s": s["collision_time"],
-            "separation_time_s": s["separation_time"],
-            "struck_max_pen_in": s["struck_max_pen"],
-            "striking_max_pen_in": s["striking_max_pen"],
-            "struck_peak_decel_g": g(s["struck_peak_acc"]),
-            "striking_peak_decel_g": g(s["striking_peak_acc"]),
-            "peak_crush_force_lb": s["peak_crush_force"],
-            "peak_side_force_lb": s["peak_side_force"],
-            "peak_restraint_force_lb": s["peak_restraint_force"],
-        }
+        """The scalar summary keys of the JSON file (`SUMMARY_KEYS`) in crash units, each (N,):
+        accelerations in g, lengths in in, forces in lb, times in s."""
+        return {key: (units.g_from_in_s2(self.summary[field]) if in_g else self.summary[field])
+                for key, field, in_g in _SUMMARY_COLUMNS}
 
     def summary_dict(self, i: int = 0) -> dict:
         """Scenario i's summary as JSON-ready data: scalars (None for NaN), events, deck."""
