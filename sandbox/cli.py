@@ -8,9 +8,14 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import json
 import sys
+import time
 import warnings
+from pathlib import Path
 
+from reference.frames import analyse as analyse_frame
+from reference.frames.crush import CrushCurve
 from reference.side_impact import APPENDIX_A, MODES, DeckError, simulate
 from reference.side_impact.deck import field_table
 from reference.side_impact.modes import DEFAULT_MODE
@@ -20,15 +25,27 @@ from reference.springs import simulate as simulate_springs
 from reference.springs.printout import report_text as springs_report
 from sandbox.engine import SCHEMES, WALLS, EngineOptions, simulate_engine
 from sandbox.engine.springs import simulate_springs_engine
-from reference.frames import analyse as analyse_frame
-from reference.frames.crush import CrushCurve
-from sandbox.io import (InputError, check_outputs, frame_csv, frame_json, load_frame, load_side_input,
-                        load_spring_deck, side_csv, side_json, springs_csv, springs_json, write_atomic)
+from sandbox.io import (
+    InputError,
+    check_outputs,
+    frame_csv,
+    frame_json,
+    load_frame,
+    load_side_input,
+    load_spring_deck,
+    side_csv,
+    side_json,
+    springs_csv,
+    springs_json,
+    write_atomic,
+)
 from sandbox.render.frames import frame_gif, frame_png
 from sandbox.render.gif import GifSettings, gif_bytes
 from sandbox.render.plots import side_impact_png
 from sandbox.render.springs import gif_bytes as springs_gif
 from sandbox.render.springs import springs_png
+from sandbox.render.study import case_png, sweep_png, yielding_png
+from sandbox.study import fit, sweep, table_iii_3
 
 EXIT_INPUT = 2
 
@@ -108,8 +125,8 @@ def _changes(args) -> dict[str, str]:
         if not sep or not key.strip():
             raise InputError(f"--set {item!r}: expected KEY=VALUE, with KEY a line number 1-32 or a name")
         changes[key.strip()] = value.strip()
-    for name, value in (("calc_period", args.dt), ("stop_time", args.stop),
-                        ("print_period", args.print_period)):
+    for name, value in (("calc_period", getattr(args, "dt", None)), ("stop_time", getattr(args, "stop", None)),
+                        ("print_period", getattr(args, "print_period", None))):
         if value is not None:
             changes[name] = value
     return changes
@@ -335,6 +352,244 @@ def frame_summary(result) -> str:
     return "\n".join(lines) + "\n"
 
 
+STUDY_HELP = """\
+The side-collision study of Part III, Sec. 5 (Table III-3): production and
+prototype cars striking each other (Cases I-IV of Table III-2), each with
+restraints of 300, 600, 1200, 2400 and 4800 lb/in.  Prints our table, the
+report's and the differences.  The prototype's crush characteristics (Fig.
+III-8) are lost; the set used is inferred from Table III-3 by calibration,
+one per mode (--infer repeats the inference).
+"""
+
+
+def _study_parser(sub) -> None:
+    p = sub.add_parser("study", help="the report's studies (Table III-3, Figs. III-10 to III-19)",
+                       description=STUDY_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("name", choices=("table-iii-3",), help="the study")
+    p.add_argument("--mode", choices=tuple(MODES), default=DEFAULT_MODE, help="law set (as for side)")
+    p.add_argument("--csv", metavar="FILE", help="write the table (ours, the report's, differences) as CSV")
+    p.add_argument("--json", metavar="FILE", help="write the table and the car sets as JSON")
+    p.add_argument("--figures", metavar="DIR", help="write Figs. III-10 to III-19 as PNG files into DIR")
+    p.add_argument("--infer", action="store_true", help="infer the prototype set from Table III-3 "
+                   "again (about 15 s) and use it; prints the fit")
+    p.add_argument("--quiet", action="store_true", help="do not print the table")
+    p.set_defaults(run=_run_study)
+
+
+def _study_figures(folder: str | None) -> list[tuple[str, Path]]:
+    """(what, path) of each figure file of the study in `folder`."""
+    if folder is None:
+        return []
+    names = [(case, f"fig_iii_{a}_{b}_case_{case}.png") for case, (a, b) in table_iii_3.CASE_FIGURES.items()]
+    names.append(("yielding", "fig_iii_18_19_yielding_restraint.png"))
+    return [(what, Path(folder) / name) for what, name in names]
+
+
+def _run_study(args) -> int:
+    figures = _study_figures(args.figures)
+    if args.figures:
+        folder = Path(args.figures)
+        if folder.exists() and not folder.is_dir():
+            raise InputError(f"--figures {folder}: is a file, not a folder")
+        if not folder.resolve().parent.is_dir():
+            raise InputError(f"--figures {folder}: folder {folder.resolve().parent} does not exist")
+        folder.mkdir(exist_ok=True)
+    check_outputs([("--csv", args.csv, "csv"), ("--json", args.json, "json")]
+                  + [("--figures", path, "png") for _, path in figures])
+    prototype = table_iii_3.PROTOTYPE[args.mode]
+    if args.infer:
+        fit = table_iii_3.infer_prototype(args.mode)
+        side_k, side_g, front_k, front_g = (float(f"{v:.4g}") for v in fit.values)
+        prototype = {"side": (side_k, side_g), "front": (front_k, front_g)}
+        if not args.quiet:
+            sys.stdout.write("prototype inferred from Table III-3 (relative residuals):\n" + fit.report() + "\n")
+    table = table_iii_3.study(args.mode, prototype)
+    if not args.quiet:
+        sys.stdout.write(table.text())
+    if args.csv:
+        write_atomic(args.csv, table.csv())
+    if args.json:
+        write_atomic(args.json, json.dumps(table.as_dict(), indent=2) + "\n")
+    for what, path in figures:
+        write_atomic(path, _study_figure(what, args.mode, prototype))
+    return 0
+
+
+def _study_figure(what: str, mode: str, prototype: dict) -> bytes:
+    front, side = table_iii_3.CASES.get(what, ("prototype", "prototype"))
+    cars = f"{front} car into {side} car"
+    if what == "yielding":
+        labels = [f"yield {g:g} lb" for g in table_iii_3.YIELD_LIMITS]
+        return yielding_png(table_iii_3.yielding_results(mode, prototype), labels,
+                            f"Sec. 5.2, Case II ({cars}): restraint 4800 lb/in, yielding ({mode})")
+    a, b = table_iii_3.CASE_FIGURES[what]
+    labels = [f"{k:g} lb/in" for k in table_iii_3.STIFFNESSES]
+    return case_png(table_iii_3.case_results(what, mode, prototype), labels,
+                    f"Figs. III-{a}/{b}: Case {what}, {cars} ({mode})")
+
+
+SWEEP_HELP = """\
+Run many side impacts: DECK (Appendix A if none) with some fields varied,
+through the vectorised reference solver in batches.
+
+  --grid KEY=v1,v2,...  or  KEY=start:stop:step   (repeatable: the full factorial,
+                                                   the first grid varying slowest)
+  --sample KEY=uniform(a,b)  or  KEY=normal(mean,sd)  -n N  --seed S
+                                                  (repeatable: N seeded draws each)
+
+Both together cross every grid point with the same N draws.  KEY is a deck
+line number 1-32 or a name.  A value outside its field's valid range is an
+error (with --keep-invalid it becomes an invalid run); a run that breaks a
+rule between fields (a time step too coarse for the stiffnesses, say) is run
+as invalid: its CSV row says why, its outputs are empty.
+"""
+
+
+def _sweep_parser(sub) -> None:
+    p = sub.add_parser("sweep", help="parameter sweeps and Monte Carlo studies of the side impact",
+                       description=SWEEP_HELP, formatter_class=argparse.RawDescriptionHelpFormatter,
+                       epilog="outputs (CSV columns and --plot keys): " + ", ".join(sweep.SUMMARY_KEYS))
+    p.add_argument("deck", nargs="?", metavar="DECK", help="deck file (TOML or CTDVF1); default Appendix A")
+    p.add_argument("--grid", action="append", default=[], metavar="KEY=VALUES", help="grid of a field")
+    p.add_argument("--sample", action="append", default=[], metavar="KEY=DIST", help="random field")
+    p.add_argument("-n", type=int, metavar="N", help="number of random draws (with --sample)")
+    p.add_argument("--seed", type=int, default=0, metavar="S", help="random seed (default 0)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="change a value of the base deck (as for side)")
+    p.add_argument("--mode", choices=tuple(MODES), default=DEFAULT_MODE, help="law set (as for side)")
+    p.add_argument("--keep-invalid", action="store_true",
+                   help="run values outside a field's valid range as invalid runs instead of stopping")
+    p.add_argument("--csv", metavar="FILE", help="write one row per run: inputs, status, outputs")
+    p.add_argument("--png", metavar="FILE", help="write the outputs against the inputs as PNG")
+    p.add_argument("--plot", action="append", metavar="KEY", help="output to plot in --png (repeatable; "
+                   "default occupant_first_peak_lateral_g, struck_max_pen_in)")
+    p.add_argument("--scheduler", metavar="WHERE", help="run the batches on Dask: local:N (a local "
+                   "cluster of N worker processes) or a scheduler address (tcp://host:8786)")
+    p.add_argument("--batch", type=int, default=sweep.BATCH, metavar="N",
+                   help=f"runs per batch or Dask task at most (default {sweep.BATCH})")
+    p.add_argument("--quiet", action="store_true", help="do not print the summary")
+    p.set_defaults(run=_run_sweep)
+
+
+def _run_sweep(args) -> int:
+    deck = (load_side_input(args.deck)[0] if args.deck else APPENDIX_A).with_changes(_changes(args))
+    grid = sweep.grid_runs([sweep.parse_grid(spec) for spec in args.grid])
+    samples = {}
+    if args.sample:
+        if args.n is None:
+            raise InputError("--sample needs -n N, the number of draws")
+        samples = sweep.sample_runs([sweep.parse_sample(spec) for spec in args.sample], args.n, args.seed)
+    elif args.n is not None:
+        raise InputError(f"-n {args.n} needs --sample KEY=uniform(a,b) or KEY=normal(mean,sd)")
+    varied = sweep.crossed(grid, samples)
+    if not varied:
+        raise InputError("nothing to vary: give --grid KEY=VALUES or --sample KEY=DIST -n N")
+    if args.batch < 1:
+        raise InputError(f"--batch {args.batch}: needs at least 1 run per batch")
+    keys = args.plot or ["occupant_first_peak_lateral_g", "struck_max_pen_in"]
+    unknown = [k for k in keys if k not in sweep.SUMMARY_KEYS]
+    if unknown:
+        raise InputError(f"--plot {unknown[0]!r} is unknown; valid: {', '.join(sweep.SUMMARY_KEYS)}")
+    if not args.keep_invalid:
+        sweep.check_ranges(varied)
+    check_outputs([("--csv", args.csv, "csv"), ("--png", args.png, "png")],
+                  inputs=[args.deck] if args.deck else [])
+    start = time.perf_counter()
+    result = sweep.run(deck, varied, mode=args.mode, batch=args.batch, scheduler=args.scheduler,
+                       progress=sweep.terminal_progress())
+    seconds = time.perf_counter() - start
+    if result.invalid:
+        first = next(iter(result.invalid.items()))
+        sys.stderr.write(f"crash-sandbox sweep: warning: {len(result.invalid)} of {len(result)} runs are "
+                         f"invalid (run {first[0]}: {first[1]})\n")
+    if not args.quiet:
+        sys.stdout.write(sweep.summary_text(result, seconds))
+    if args.csv:
+        write_atomic(args.csv, sweep.sweep_csv(result))
+    if args.png:
+        write_atomic(args.png, sweep_png(result, keys, title=args.deck or "Appendix A"))
+    return 0
+
+
+FIT_HELP = """\
+Fit parameters to targets, as Demonstration Problem 5 matched an experiment
+by iteration: bounded least squares (scipy, trust-region reflective) in log
+parameters, residuals relative to each target.
+
+  fit side [DECK]   --param KEY=lo:hi[:start]   KEY: a deck line number or name
+  fit springs DECK  --param rate_I|yield_I|delay_I|mass_J|v0_J=lo:hi[:start]
+
+Targets: --target KEY=VALUE (side: the summary keys of crash-sandbox sweep;
+springs: peak_force_I, max_deflection_I, permanent_deflection_I,
+separation_time_I, restitution_I, peak_acceleration_J) and --history
+FILE:COLUMN, a whole time history: COLUMN against time_s of a CSV in the
+program's own columns (side --csv, springs --csv).  Prints the fitted values
+with standard errors, the residuals and the sensitivities d ln(output) / d
+ln(parameter); inf: the targets do not determine that parameter.
+"""
+
+
+def _fit_parser(sub) -> None:
+    p = sub.add_parser("fit", help="calibrate deck parameters to targets (side impact or springs)",
+                       description=FIT_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("program", choices=("side", "springs"), help="which program's deck")
+    p.add_argument("deck", nargs="?", metavar="DECK", help="deck file (side: default Appendix A)")
+    p.add_argument("--param", action="append", default=[], metavar="KEY=lo:hi[:start]", help="parameter")
+    p.add_argument("--target", action="append", default=[], metavar="KEY=VALUE", help="target value")
+    p.add_argument("--history", action="append", default=[], metavar="FILE:COLUMN", help="target history")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="side: change a value of the deck first (as for side)")
+    p.add_argument("--mode", choices=tuple(MODES), default=DEFAULT_MODE, help="side: law set")
+    p.add_argument("--search", choices=("local", "global"), default="local",
+                   help="local: least squares from the start values (default); global: a seeded "
+                        "differential evolution over the whole box first, for fits with several "
+                        "minima (an oscillation matched out of phase)")
+    p.add_argument("--max-evaluations", type=int, default=200, metavar="N",
+                   help="limit on the least-squares evaluations (default 200)")
+    p.add_argument("--json", metavar="FILE", help="write the fit (values, residuals, sensitivities) as JSON")
+    p.add_argument("--quiet", action="store_true", help="do not print the fit")
+    p.set_defaults(run=_run_fit)
+
+
+def _run_fit(args) -> int:
+    if not args.param:
+        raise InputError("nothing to fit: give --param KEY=lo:hi[:start]")
+    if not args.target and not args.history:
+        raise InputError("nothing to fit to: give --target KEY=VALUE or --history FILE:COLUMN")
+    if args.max_evaluations < 1:
+        raise InputError(f"--max-evaluations {args.max_evaluations}: needs at least 1")
+    parameters = [fit.Parameter.parse(spec) for spec in args.param]
+    targets = [fit.Target.parse(spec) for spec in args.target]
+    histories = []
+    for spec in args.history:
+        path, sep, column = spec.rpartition(":")
+        if not sep or not path or not column:
+            raise InputError(f"--history {spec!r}: expected FILE:COLUMN, e.g. run.csv:occupant_ay_g")
+        histories.append(path)
+        targets.append(fit.Target.history(path, column))
+    inputs = [args.deck, *histories] if args.deck else histories
+    check_outputs([("--json", args.json, "json")], inputs=inputs)
+    if args.program == "side":
+        deck = (load_side_input(args.deck)[0] if args.deck else APPENDIX_A).with_changes(_changes(args))
+        result = fit.fit_side(deck, parameters, targets, mode=args.mode, max_evaluations=args.max_evaluations,
+                              search=args.search)
+    else:
+        if args.deck is None:
+            raise InputError("fit springs needs a DECK (TOML or RMN12 DATA statements)")
+        if args.set:
+            raise InputError("--set changes a side-impact deck; edit the spring deck instead")
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", StepWarning)
+            deck = load_spring_deck(args.deck)
+        result = fit.fit_springs(deck, parameters, targets, max_evaluations=args.max_evaluations,
+                                 search=args.search)
+    if not args.quiet:
+        sys.stdout.write(result.report())
+    if args.json:
+        write_atomic(args.json, json.dumps(result.as_dict(), indent=2) + "\n")
+    return 0 if result.success else 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="crash-sandbox",
@@ -345,6 +600,9 @@ def build_parser() -> argparse.ArgumentParser:
     _side_parser(sub)
     _springs_parser(sub)
     _frame_parser(sub)
+    _study_parser(sub)
+    _sweep_parser(sub)
+    _fit_parser(sub)
     return parser
 
 

@@ -23,7 +23,10 @@ from reference.side_impact import events
 from reference.side_impact.result import SideImpactResult
 
 
-def _curves(result: SideImpactResult, i: int) -> dict[str, np.ndarray]:
+def curves(result: SideImpactResult, i: int) -> dict[str, np.ndarray]:
+    """Scenario i's plotted quantities at every recorded step and print line: t [s],
+    decelerations [g] (occupant, struck, striking), penetrations pen_1, pen_2 [in] and the
+    occupant's lateral displacement in the struck car [in]."""
     codes = result.codes(i)
     keep = (codes == events.STEP) | (codes == events.REGULAR)
     c = {name: result.column(name, i)[keep] for name in result.fields}
@@ -36,6 +39,7 @@ def _curves(result: SideImpactResult, i: int) -> dict[str, np.ndarray]:
         "striking": -units.g_from_in_s2(c["ax_2"] * heading2[0] + c["ay_2"] * heading2[1]),
         "pen_1": c["pen_1"],
         "pen_2": c["pen_2"],
+        "occupant_lateral": c["occupant_dy"],
     }
 
 
@@ -46,7 +50,7 @@ def side_impact_png(runs: Sequence[tuple[str, SideImpactResult, int]], title: st
     FigureCanvasAgg(fig)
     top, middle, bottom = fig.subplots(3, 1, sharex=True)
     for n, (label, result, i) in enumerate(runs):
-        c = _curves(result, i)
+        c = curves(result, i)
         top.plot(c["t"], c["occupant"], label=label, lw=1.4)
         style = {"color": f"C{n}", "lw": 1.2}
         middle.plot(c["t"], c["struck"], ls="-", **style)

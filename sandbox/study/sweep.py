@@ -1,0 +1,324 @@
+"""Parameter sweeps and Monte Carlo studies of the side impact, at scale.
+
+A study is a base deck and, for some of its fields, one value per run: a
+full-factorial grid (``KEY=v1,v2,...`` or ``KEY=start:stop:step``) or seeded
+random samples (``KEY=uniform(a,b)`` or ``KEY=normal(m,s)``).  Runs go
+through the vectorised reference solver in batches -- in process, or on a
+Dask cluster -- and every run keeps its row: a run that breaks the deck's
+rules is reported with the reason, not dropped.
+"""
+
+from __future__ import annotations
+
+import itertools
+import logging
+import math
+import re
+import sys
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from reference.side_impact import DeckBatch, simulate
+from reference.side_impact.deck import (
+    FIELDS,
+    INDEX,
+    Deck,
+    DeckError,
+    invalid_runs,
+    num,
+    resolve_key,
+)
+from reference.side_impact.modes import DEFAULT_MODE
+from reference.side_impact.result import SUMMARY_KEYS
+
+BATCH = 100_000
+"""Runs handed to the solver (or to one Dask task) at a time."""
+
+
+@dataclass(frozen=True)
+class Distribution:
+    """A seeded random draw for one field: uniform(a, b) or normal(m, s)."""
+
+    kind: str
+    a: float
+    b: float
+
+    def draw(self, rng: np.random.Generator, n: int) -> np.ndarray:
+        if self.kind == "uniform":
+            return rng.uniform(self.a, self.b, n)
+        return rng.normal(self.a, self.b, n)
+
+
+def _number(text: str, spec: str) -> float:
+    """A number of a --grid or --sample spec (`spec` is the option and its value)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise DeckError(f"{spec}: {text.strip()!r} is not a number") from None
+    if not math.isfinite(value):
+        raise DeckError(f"{spec}: {text.strip()!r} is not a finite number")
+    return value
+
+
+def parse_grid(spec: str) -> tuple[str, np.ndarray]:
+    """``KEY=v1,v2,...`` or ``KEY=start:stop:step`` (stop included when on the grid)."""
+    key, sep, text = spec.partition("=")
+    if not sep:
+        raise DeckError(f"--grid {spec!r}: expected KEY=v1,v2,... or KEY=start:stop:step")
+    name = resolve_key(key)
+    text = text.strip()
+    if not text:
+        raise DeckError(f"--grid {spec!r}: the grid of {name} is empty")
+    if ":" in text:
+        parts = text.split(":")
+        if len(parts) != 3:
+            raise DeckError(f"--grid {spec!r}: a range is start:stop:step")
+        start, stop, step = (_number(p, f"--grid {spec!r}") for p in parts)
+        if step == 0:
+            raise DeckError(f"--grid {spec!r}: the step of a range must not be 0")
+        if (stop - start) / step < 0:
+            raise DeckError(f"--grid {spec!r}: the range from {num(start)} to {num(stop)} by "
+                            f"{num(step)} is empty")
+        count = math.floor((stop - start) / step * (1 + 1e-12) + 1e-9) + 1
+        return name, start + step * np.arange(count)
+    values = [_number(v, f"--grid {spec!r}") for v in text.split(",") if v.strip()]
+    if not values:
+        raise DeckError(f"--grid {spec!r}: the grid of {name} is empty")
+    return name, np.array(values)
+
+
+def parse_sample(spec: str) -> tuple[str, Distribution]:
+    """``KEY=uniform(a,b)`` or ``KEY=normal(m,s)``; a uniform range must lie in the field's
+    valid range (a normal draw outside it is reported as an invalid run)."""
+    key, sep, text = spec.partition("=")
+    m = re.fullmatch(r"\s*(uniform|normal)\s*\(\s*([^,]+),\s*([^)]+)\)\s*", text) if sep else None
+    if not m:
+        raise DeckError(f"--sample {spec!r}: expected KEY=uniform(a,b) or KEY=normal(mean,sd)")
+    name = resolve_key(key)
+    kind, a, b = m.group(1), _number(m.group(2), f"--sample {spec!r}"), _number(m.group(3), f"--sample {spec!r}")
+    field = FIELDS[INDEX[name]]
+    if kind == "uniform":
+        if not a < b:
+            raise DeckError(f"--sample {spec!r}: uniform(a, b) needs a < b")
+        if not (field.contains(np.array([a, b])).all()):
+            raise DeckError(f"--sample {spec!r}: uniform({num(a)}, {num(b)}) {field.unit} reaches outside "
+                            f"{field.label()}'s valid range {field.range_text()}")
+    elif not b > 0:
+        raise DeckError(f"--sample {spec!r}: normal(mean, sd) needs sd > 0")
+    return name, Distribution(kind, a, b)
+
+
+def _once(names: Sequence[str], option: str) -> None:
+    twice = [name for k, name in enumerate(names) if name in names[:k]]
+    if twice:
+        raise DeckError(f"{twice[0]} is given twice to {option}")
+
+
+def grid_runs(axes: Sequence[tuple[str, np.ndarray]]) -> dict[str, np.ndarray]:
+    """The full factorial of the axes, in run order (the first axis varies slowest)."""
+    names = [name for name, _ in axes]
+    _once(names, "--grid")
+    if not names:
+        return {}
+    combos = np.array(list(itertools.product(*(values for _, values in axes)))).T
+    return {name: combos[k] for k, name in enumerate(names)}
+
+
+def crossed(grid: dict[str, np.ndarray], samples: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """Every grid point with every sampled run (the same draws at each point), grid slowest."""
+    if not grid or not samples:
+        return {**grid, **samples}
+    twice = set(grid) & set(samples)
+    if twice:
+        raise DeckError(f"{next(iter(twice))} is given to both --grid and --sample")
+    n_grid, n_samples = len(next(iter(grid.values()))), len(next(iter(samples.values())))
+    return {**{k: np.repeat(v, n_samples) for k, v in grid.items()},
+            **{k: np.tile(v, n_grid) for k, v in samples.items()}}
+
+
+def sample_runs(dists: Sequence[tuple[str, Distribution]], n: int, seed: int) -> dict[str, np.ndarray]:
+    """n seeded draws of each field, in the order given (reproducible for a seed)."""
+    if n < 1:
+        raise DeckError(f"-n {n}: the number of samples must be >= 1")
+    _once([name for name, _ in dists], "--sample")
+    rng = np.random.default_rng(seed)
+    return {name: dist.draw(rng, n) for name, dist in dists}
+
+
+def check_ranges(varied: dict[str, np.ndarray]) -> None:
+    """DeckError if a varied value lies outside its field's valid range (the first such
+    value, and how many there are); runs that break rules between fields (a time step
+    too coarse for a stiffness, say) are left to `run`, which reports them."""
+    for name, column in varied.items():
+        field = FIELDS[INDEX[name]]
+        bad = ~field.contains(column)
+        if bad.any():
+            first = column[np.argmax(bad)]
+            raise DeckError(f"{field.label()} = {num(first)} {field.unit} is out of range in "
+                            f"{int(bad.sum())} of {len(column)} runs; valid range {field.range_text()} "
+                            "(--keep-invalid runs them and reports those runs as invalid)")
+
+
+@dataclass(frozen=True)
+class SweepResult:
+    """Every run of a study: its inputs, its outputs (NaN if invalid) and its status."""
+
+    inputs: dict[str, np.ndarray]
+    outputs: dict[str, np.ndarray]
+    invalid: dict[int, str]
+
+    def __len__(self) -> int:
+        return len(next(iter(self.inputs.values())))
+
+
+def _run_values(base: np.ndarray, varied: dict[str, np.ndarray], mode: str) -> dict[str, np.ndarray]:
+    """The summary of a batch of valid runs: the (32,) base deck with the `varied` fields
+    (name -> one value per run).  One Dask task, or in process; a task ships only the
+    varied columns, not the whole batch of decks."""
+    n = len(next(iter(varied.values())))
+    values = np.repeat(base[:, None], n, axis=1)
+    for name, column in varied.items():
+        values[INDEX[name]] = column
+    return simulate(DeckBatch(values), mode=mode, record="summary").summary_columns()
+
+
+def run(base: Deck, varied: dict[str, np.ndarray], *, mode: str = DEFAULT_MODE, batch: int = BATCH,
+        scheduler: str | None = None, progress: Callable[[int, int], None] | None = None) -> SweepResult:
+    """Run a study: `base` with the `varied` fields (name -> one value per run), in batches of
+    at most `batch` runs, in process or on the Dask `scheduler` (``local:N`` or an address)."""
+    n = len(next(iter(varied.values())))
+    values = np.repeat(base.as_array(), n, axis=1)
+    for name, column in varied.items():
+        values[INDEX[name]] = column
+    invalid = invalid_runs(values)
+    ok = np.setdiff1d(np.arange(n), np.fromiter(invalid, dtype=int, count=len(invalid)))
+    outputs = {key: np.full(n, np.nan) for key in SUMMARY_KEYS}
+    runner = _dask_runner(scheduler) if scheduler else _in_process
+    done = len(invalid)
+    for idx, out in runner(base.as_array()[:, 0], varied, ok, mode, batch):
+        for key in SUMMARY_KEYS:
+            outputs[key][idx] = out[key]
+        done += len(idx)
+        if progress:
+            progress(done, n)
+    if progress and not len(ok):
+        progress(n, n)
+    return SweepResult(dict(varied), outputs, invalid)
+
+
+def _in_process(base, varied, ok, mode, batch):
+    for k in range(0, len(ok), batch):
+        idx = ok[k:k + batch]
+        yield idx, _run_values(base, {name: column[idx] for name, column in varied.items()}, mode)
+
+
+def _dask_runner(scheduler: str):
+    """Batches on a Dask cluster: ``local:N`` starts N worker processes, else an address.
+    Each worker thread gets about two tasks, none larger than the batch."""
+    try:
+        import dask
+        from dask.distributed import Client, LocalCluster
+    except ImportError:
+        raise DeckError("--scheduler needs Dask: pip install 'crash-sandbox[dask]'") from None
+    workers = None
+    if scheduler.startswith("local:"):
+        text = scheduler.split(":", 1)[1]
+        workers = int(text) if text.strip().isdigit() else 0
+        if workers < 1:
+            raise DeckError(f"--scheduler {scheduler!r}: local:N needs a whole number N >= 1 of workers")
+
+    def runner(base, varied, ok, mode, batch):
+        cluster = None
+        if workers:
+            # Dask's nannies set MALLOC_TRIM_THRESHOLD_ in their workers, which fixes glibc's
+            # mmap threshold at 128 KiB: every batch-sized temporary is then mapped and
+            # unmapped afresh, and the solver runs 4x slower.  Our workers go without it.
+            environ = {k: v for k, v in dask.config.get("distributed.nanny.pre-spawn-environ").items()
+                       if k != "MALLOC_TRIM_THRESHOLD_"}
+            with dask.config.set({"distributed.nanny.pre-spawn-environ": environ}):
+                    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                       dashboard_address=None, silence_logs=logging.ERROR)
+            client = Client(cluster)
+        else:
+            try:
+                client = Client(scheduler, timeout=5)
+            except (OSError, TimeoutError, ValueError) as exc:
+                raise DeckError(f"--scheduler {scheduler!r}: cannot reach a Dask scheduler there "
+                                f"({type(exc).__name__}); give an address like tcp://host:8786 "
+                                "or local:N") from None
+        try:
+            threads = max(sum(client.nthreads().values()), 1)
+            size = max(1, min(batch, math.ceil(len(ok) / (2 * threads))))
+            parts = [ok[k:k + size] for k in range(0, len(ok), size)]
+            base_future = client.scatter(base, broadcast=True)
+            futures = [client.submit(_run_values, base_future, {k: c[idx] for k, c in varied.items()},
+                                     mode, pure=False) for idx in parts]
+            for idx, future in zip(parts, futures):
+                yield idx, future.result()
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+
+    return runner
+
+
+def sweep_csv(result: SweepResult, rows: int = 20_000) -> Iterator[str]:
+    """The CSV in pieces of `rows` runs, one row per run in run order: run, the varied inputs
+    by deck name, status (``ok`` or ``invalid: reason``), then `SUMMARY_KEYS` (empty where a
+    run is invalid or a quantity undefined, e.g. no separation before the stop time)."""
+    names = list(result.inputs)
+    yield ",".join(["run", *names, "status", *SUMMARY_KEYS]) + "\n"
+    blank = ",".join([""] * len(SUMMARY_KEYS))
+    for a in range(0, len(result), rows):
+        b = min(a + rows, len(result))
+        ins = [[repr(v) for v in result.inputs[name][a:b].tolist()] for name in names]
+        outs = [["" if math.isnan(v) else repr(v) for v in result.outputs[key][a:b].tolist()]
+                for key in SUMMARY_KEYS]
+        lines = []
+        for i, *cells in zip(range(a, b), *ins, *outs):
+            inputs, outputs = cells[:len(names)], cells[len(names):]
+            reason = result.invalid.get(i)
+            if reason is None:
+                lines.append(",".join([str(i), *inputs, "ok", *outputs]))
+            else:
+                status = '"invalid: ' + reason.replace('"', "'") + '"'
+                lines.append(",".join([str(i), *inputs, status, blank]))
+        yield "\n".join(lines) + "\n"
+
+
+def summary_text(result: SweepResult, seconds: float) -> str:
+    """How many runs, how fast, and the range of each output over the valid runs."""
+    ok = len(result) - len(result.invalid)
+    rate = f", {ok / seconds:.4g} runs/s" if seconds > 0 and ok else ""
+    lines = [f"{len(result)} runs ({ok} ok, {len(result.invalid)} invalid) in {seconds:.3g} s{rate}",
+             f"varied: {', '.join(result.inputs)}", "",
+             f"{'output':>36} {'min':>12} {'mean':>12} {'max':>12} {'undefined':>9}"]
+    valid = np.ones(len(result), dtype=bool)
+    valid[list(result.invalid)] = False
+    for key in SUMMARY_KEYS:
+        v = result.outputs[key][valid]
+        finite = v[np.isfinite(v)]
+        cells = [f"{x:>12.5g}" for x in (finite.min(), finite.mean(), finite.max())] if len(finite) \
+            else [f"{'':>12}"] * 3
+        lines.append(f"{key:>36} {' '.join(cells)} {len(v) - len(finite):>9}")
+    return "\n".join(lines) + "\n"
+
+
+def terminal_progress(stream=None) -> Callable[[int, int], None] | None:
+    """A progress bar on stderr if it is a terminal, else None (no output at all)."""
+    stream = stream or sys.stderr
+    if not stream.isatty():
+        return None
+
+    def show(done: int, total: int) -> None:
+        width = 40
+        filled = int(width * done / total)
+        stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} runs")
+        if done >= total:
+            stream.write("\n")
+        stream.flush()
+
+    return show
