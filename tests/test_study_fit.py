@@ -6,7 +6,7 @@ import pytest
 
 from reference.side_impact import APPENDIX_A, DeckError, simulate
 from reference.springs import simulate as simulate_springs
-from sandbox.io import load_spring_deck, side_csv, write_atomic
+from sandbox.io import load_spring_deck, side_csv, springs_csv, write_atomic
 from sandbox.study import fit
 from tests.helpers import ROOT
 
@@ -97,3 +97,14 @@ def test_bad_targets(tmp_path):
     (tmp_path / "x.csv").write_text("t,y\n0,1\n")
     with pytest.raises(DeckError, match="needs columns time_s and occupant_ay_g"):
         fit.Target.history(tmp_path / "x.csv", "occupant_ay_g")
+
+
+def test_problem_5_spring_recovered_from_its_force_history(tmp_path):
+    deck = load_spring_deck(ROOT / "scenarios" / "springs" / "problem5.toml")
+    path = tmp_path / "p5.csv"
+    write_atomic(path, springs_csv(simulate_springs(deck, record="print")))
+    result = fit.fit_springs(deck, [fit.Parameter("rate_1", 5000.0, 1e5, 1e4),
+                                    fit.Parameter("yield_1", 1e4, 2e5, 3e4)],
+                             [fit.Target.history(path, "force_1")])
+    np.testing.assert_allclose(result.values, [20000.0, 53624.0], rtol=1e-6)
+    assert result.labels[0] == "force_1@0"
