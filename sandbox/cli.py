@@ -176,15 +176,17 @@ def _run_side(args) -> int:
         result = simulate_engine(deck, mode=args.mode, options=options, record=record)
     if not args.quiet:
         sys.stdout.write(report_text(result))
-    if args.csv:
-        write_atomic(args.csv, side_csv(result))
-    if args.json:
-        write_atomic(args.json, side_json(result))
-    if args.png:
-        write_atomic(args.png, side_impact_png([("", result, 0)], title=_title(args, result)))
-    if gif:
-        write_atomic(args.gif, gif_bytes(result, 0, gif))
+    _write([(args.csv, lambda: side_csv(result)), (args.json, lambda: side_json(result)),
+            (args.png, lambda: side_impact_png([("", result, 0)], title=_title(args, result))),
+            (gif and args.gif, lambda: gif_bytes(result, 0, gif))])
     return 0 if result.status[0] == 0 else 1
+
+
+def _write(outputs) -> None:
+    """Write each (path, make) whose path is given, atomically; make() runs only then."""
+    for path, make in outputs:
+        if path:
+            write_atomic(path, make())
 
 
 def _title(args, result) -> str:
@@ -264,14 +266,9 @@ def _run_springs(args) -> int:
     rows = result if args.every_step or not steps else _print_rows(result, deck.print_every)
     if not args.quiet:
         sys.stdout.write(springs_report(rows))
-    if args.csv:
-        write_atomic(args.csv, springs_csv(rows))
-    if args.json:
-        write_atomic(args.json, springs_json(result))
-    if args.png:
-        write_atomic(args.png, springs_png(result, title=deck.title or args.deck))
-    if gif:
-        write_atomic(args.gif, springs_gif(result, 0, gif))
+    _write([(args.csv, lambda: springs_csv(rows)), (args.json, lambda: springs_json(result)),
+            (args.png, lambda: springs_png(result, title=deck.title or args.deck)),
+            (gif and args.gif, lambda: springs_gif(result, 0, gif))])
     return 0
 
 
@@ -323,16 +320,9 @@ def _run_frame(args) -> int:
     result = analyse_frame(frame)
     if not args.quiet:
         sys.stdout.write(frame_summary(result))
-    if args.json:
-        write_atomic(args.json, frame_json(result))
-    if args.csv:
-        write_atomic(args.csv, frame_csv(result))
-    if args.png:
-        write_atomic(args.png, frame_png(result))
-    if gif:
-        write_atomic(args.gif, frame_gif(result, gif))
-    if args.crush:
-        write_atomic(args.crush, CrushCurve.from_result(result).to_toml())
+    _write([(args.json, lambda: frame_json(result)), (args.csv, lambda: frame_csv(result)),
+            (args.png, lambda: frame_png(result)), (gif and args.gif, lambda: frame_gif(result, gif)),
+            (args.crush, lambda: CrushCurve.from_result(result).to_toml())])
     return 0
 
 
@@ -406,12 +396,8 @@ def _run_study(args) -> int:
     table = table_iii_3.study(args.mode, prototype)
     if not args.quiet:
         sys.stdout.write(table.text())
-    if args.csv:
-        write_atomic(args.csv, table.csv())
-    if args.json:
-        write_atomic(args.json, json.dumps(table.as_dict(), indent=2) + "\n")
-    for what, path in figures:
-        write_atomic(path, _study_figure(what, args.mode, prototype))
+    _write([(args.csv, table.csv), (args.json, lambda: json.dumps(table.as_dict(), indent=2) + "\n")]
+           + [(path, lambda what=what: _study_figure(what, args.mode, prototype)) for what, path in figures])
     return 0
 
 
@@ -504,10 +490,8 @@ def _run_sweep(args) -> int:
                          f"invalid (run {first[0]}: {first[1]})\n")
     if not args.quiet:
         sys.stdout.write(sweep.summary_text(result, seconds))
-    if args.csv:
-        write_atomic(args.csv, sweep.sweep_csv(result))
-    if args.png:
-        write_atomic(args.png, sweep_png(result, keys, title=args.deck or "Appendix A"))
+    _write([(args.csv, lambda: sweep.sweep_csv(result)),
+            (args.png, lambda: sweep_png(result, keys, title=args.deck or "Appendix A"))])
     return 0
 
 
@@ -585,8 +569,7 @@ def _run_fit(args) -> int:
                                  search=args.search)
     if not args.quiet:
         sys.stdout.write(result.report())
-    if args.json:
-        write_atomic(args.json, json.dumps(result.as_dict(), indent=2) + "\n")
+    _write([(args.json, lambda: json.dumps(result.as_dict(), indent=2) + "\n")])
     return 0 if result.success else 1
 
 

@@ -359,6 +359,20 @@ def validate(values: np.ndarray) -> None:
             raise DeckError(where + _message(values, i, name, reason, valid))
 
 
+def column_values(base: Deck, columns: Mapping[str | int, object]) -> np.ndarray:
+    """The (32, N) values of `base` repeated, with the fields in `columns` (names or line
+    numbers) set from one-dimensional arrays that broadcast to a common length N; not
+    validated (`DeckBatch` validates, `invalid_runs` reports)."""
+    arrays = {resolve_key(k): np.atleast_1d(np.asarray(v, dtype=np.float64)) for k, v in columns.items()}
+    shape = np.broadcast_shapes((1,), *(a.shape for a in arrays.values()))
+    if len(shape) != 1:
+        raise DeckError("deck batch columns must be one-dimensional")
+    values = np.repeat(base.as_array(), shape[0], axis=1)
+    for name, arr in arrays.items():
+        values[INDEX[name]] = np.broadcast_to(arr, shape)
+    return values
+
+
 def invalid_runs(values: np.ndarray) -> dict[int, str]:
     """Every scenario of a (32, N) array that breaks a rule, with its first fault's message."""
     found: dict[int, str] = {}
@@ -425,15 +439,7 @@ class DeckBatch:
     def from_columns(cls, base: Deck, columns: Mapping[str | int, object]) -> DeckBatch:
         """`base` repeated, with the fields in `columns` (names or line numbers) set from
         one-dimensional arrays that broadcast to a common length N."""
-        arrays = {resolve_key(k): np.atleast_1d(np.asarray(v, dtype=np.float64))
-                  for k, v in columns.items()}
-        shape = np.broadcast_shapes((1,), *(a.shape for a in arrays.values()))
-        if len(shape) != 1:
-            raise DeckError("deck batch columns must be one-dimensional")
-        values = np.repeat(base.as_array(), shape[0], axis=1)
-        for name, arr in arrays.items():
-            values[INDEX[name]] = np.broadcast_to(arr, shape)
-        return cls(values, base.identification)
+        return cls(column_values(base, columns), base.identification)
 
     def as_array(self) -> np.ndarray:
         """The (32, N) values (read-only)."""

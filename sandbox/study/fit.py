@@ -30,7 +30,7 @@ import numpy as np
 from scipy.optimize import differential_evolution, least_squares
 
 from reference.side_impact import DeckBatch, simulate
-from reference.side_impact.deck import INDEX, Deck, DeckError, resolve_key
+from reference.side_impact.deck import Deck, DeckError, resolve_key
 from reference.side_impact.printout import TABLE_COLUMNS, table_columns
 from reference.side_impact.result import SUMMARY_KEYS
 from reference.springs import SpringBatch, SpringDeck
@@ -213,12 +213,13 @@ def calibrate(evaluate: Callable[[np.ndarray], np.ndarray], parameters: Sequence
     fit = least_squares(residual, np.clip(x0, lo, hi), jac=jacobian, bounds=(lo, hi), method="trf",
                         x_scale=1.0, max_nfev=max_evaluations)
     values = np.exp(fit.x)
-    computed = evaluate(values[None])[0]
+    out, h = differences(fit.x)
+    computed = out[0]
     J = fit.jac
     dof = max(len(targets) - len(names), 1)
     variance = 2 * fit.cost / dof
     std = _standard_errors(J, variance) * values  # d param = param d ln param
-    sensitivity = _log_sensitivity(*differences(fit.x))
+    sensitivity = _log_sensitivity(out, h)
     return FitResult(names, values, np.exp(x0), (computed - targets) / scales, computed, targets,
                      tuple(labels), sensitivity, std, float(fit.cost), count[0], bool(fit.success),
                      fit.message)
@@ -257,13 +258,13 @@ UNDEFINED = 1e3
 
 
 # -- the side impact ---------------------------------------------------------------
-def _side_outputs(result, i: int, targets: Sequence[Target]) -> list[float]:
-    summary = {k: v[i] for k, v in result.summary_columns().items()}
+def _side_outputs(result, summary: dict[str, np.ndarray], i: int, targets: Sequence[Target]) -> list[float]:
+    """Run i's values of the targets, from the batch's `summary` columns and print rows."""
     out: list[float] = []
     cols = None
     for t in targets:
         if t.times is None:
-            out.append(float(summary[t.key]))
+            out.append(float(summary[t.key][i]))
         else:
             cols = cols or table_columns(result, i)
             out.extend(np.interp(t.times, cols["time_s"], cols[t.key]).tolist())
@@ -301,11 +302,10 @@ def fit_side(base: Deck, parameters: Sequence[Parameter], targets: Sequence[Targ
     values, scales, labels = _flatten(targets)
 
     def evaluate(P: np.ndarray) -> np.ndarray:
-        decks = np.repeat(base.as_array(), len(P), axis=1)
-        for j, name in enumerate(names):
-            decks[INDEX[name]] = P[:, j]
-        result = simulate(DeckBatch(decks), mode=mode, record="print" if history else "summary")
-        return np.array([_side_outputs(result, i, targets) for i in range(len(P))])
+        decks = DeckBatch.from_columns(base, {name: P[:, j] for j, name in enumerate(names)})
+        result = simulate(decks, mode=mode, record="print" if history else "summary")
+        summary = result.summary_columns()
+        return np.array([_side_outputs(result, summary, i, targets) for i in range(len(P))])
 
     return calibrate(evaluate, parameters, values, scales, labels, max_evaluations=max_evaluations,
                      search=search)

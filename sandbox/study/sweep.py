@@ -26,6 +26,7 @@ from reference.side_impact.deck import (
     INDEX,
     Deck,
     DeckError,
+    column_values,
     invalid_runs,
     num,
     resolve_key,
@@ -130,9 +131,7 @@ def crossed(grid: dict[str, np.ndarray], samples: dict[str, np.ndarray]) -> dict
     """Every grid point with every sampled run (the same draws at each point), grid slowest."""
     if not grid or not samples:
         return {**grid, **samples}
-    twice = set(grid) & set(samples)
-    if twice:
-        raise DeckError(f"{next(iter(twice))} is given to both --grid and --sample")
+    _once([*grid, *samples], "--grid and --sample")
     n_grid, n_samples = len(next(iter(grid.values()))), len(next(iter(samples.values())))
     return {**{k: np.repeat(v, n_samples) for k, v in grid.items()},
             **{k: np.tile(v, n_grid) for k, v in samples.items()}}
@@ -173,15 +172,11 @@ class SweepResult:
         return len(next(iter(self.inputs.values())))
 
 
-def _run_values(base: np.ndarray, varied: dict[str, np.ndarray], mode: str) -> dict[str, np.ndarray]:
-    """The summary of a batch of valid runs: the (32,) base deck with the `varied` fields
-    (name -> one value per run).  One Dask task, or in process; a task ships only the
-    varied columns, not the whole batch of decks."""
-    n = len(next(iter(varied.values())))
-    values = np.repeat(base[:, None], n, axis=1)
-    for name, column in varied.items():
-        values[INDEX[name]] = column
-    return simulate(DeckBatch(values), mode=mode, record="summary").summary_columns()
+def _run_values(base: Deck, varied: dict[str, np.ndarray], mode: str) -> dict[str, np.ndarray]:
+    """The summary of a batch of valid runs: `base` with the `varied` fields (name -> one
+    value per run).  One Dask task, or in process; a task ships only the varied columns,
+    not the whole batch of decks."""
+    return simulate(DeckBatch.from_columns(base, varied), mode=mode, record="summary").summary_columns()
 
 
 def run(base: Deck, varied: dict[str, np.ndarray], *, mode: str = DEFAULT_MODE, batch: int = BATCH,
@@ -189,15 +184,12 @@ def run(base: Deck, varied: dict[str, np.ndarray], *, mode: str = DEFAULT_MODE, 
     """Run a study: `base` with the `varied` fields (name -> one value per run), in batches of
     at most `batch` runs, in process or on the Dask `scheduler` (``local:N`` or an address)."""
     n = len(next(iter(varied.values())))
-    values = np.repeat(base.as_array(), n, axis=1)
-    for name, column in varied.items():
-        values[INDEX[name]] = column
-    invalid = invalid_runs(values)
+    invalid = invalid_runs(column_values(base, varied))
     ok = np.setdiff1d(np.arange(n), np.fromiter(invalid, dtype=int, count=len(invalid)))
     outputs = {key: np.full(n, np.nan) for key in SUMMARY_KEYS}
     runner = _dask_runner(scheduler) if scheduler else _in_process
     done = len(invalid)
-    for idx, out in runner(base.as_array()[:, 0], varied, ok, mode, batch):
+    for idx, out in runner(base, varied, ok, mode, batch):
         for key in SUMMARY_KEYS:
             outputs[key][idx] = out[key]
         done += len(idx)
