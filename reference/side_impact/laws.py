@@ -266,7 +266,8 @@ def tire_force(v_lateral, v_forward_abs, spring: LinearToLimit):
         slip = v_lateral / np.where(rolling, v_forward_abs, 1.0)  # CTFORC 790
         linear = rolling & (np.abs(slip) < spring.h)  # CTFORC 800
         force = -np.where(linear, spring.k * slip, spring.g * np.sign(v_lateral))  # CTFORC 770-820
-    return force if spring.k.all() else np.where(spring.k > 0, force, 0.0)  # CTFORC 690
+    every = np.count_nonzero(spring.k) == spring.k.size  # (count_nonzero: a fraction of .all()'s overhead)
+    return force if every else np.where(spring.k > 0, force, 0.0)  # CTFORC 690
 
 
 def restraint_force_as_run(dx, dy, spring: LinearToLimit, peak):
@@ -337,12 +338,11 @@ def restraint_force_elastic_plastic(dx, dy, spring: LinearToLimit, set_in):
     this law unloads parallel to the elastic slope from the permanent set and
     pulls only (a belt cannot push), as the springs of Part II do.
     """
-    r = np.sqrt(dx * dx + dy * dy)
+    r = np.hypot(dx, dy)
     set_in = np.maximum(set_in, r - spring.h)
     magnitude = np.minimum(np.maximum(spring.k * (r - set_in), 0.0), spring.g)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        scale = np.where(r > 0, magnitude / r, 0.0)
-    return -scale * dx, -scale * dy, set_in
+    scale = -magnitude / np.where(r > 0, r, 1.0)  # at s = 0 the magnitude is 0
+    return scale * dx, scale * dy, set_in
 
 
 def outside_compartment(dx, dy, rear, front, left, right):

@@ -26,7 +26,8 @@ Tangential (`tangential`)
 Tires (`tires`)
 
 - `tire_force`: the report's lumped axle (Sec. 3.5), from `reference.side_impact.laws`.
-- `friction_circle_tire`: braking and cornering per wheel within mu N.
+- `friction_circle_tire`: braking and cornering per wheel within mu N;
+  `FrictionCircle`, the same made once and stepped.
 - `static_wheel_loads`: the static axle split, half an axle per wheel.
 """
 
@@ -45,9 +46,9 @@ from reference.world.crush import (
     stack_faces,
 )
 from reference.world.tangential import SLIDE_SPEED, coulomb_friction
-from reference.world.tires import ROLL_SPEED, WHEELS, friction_circle_tire, static_wheel_loads
+from reference.world.tires import ROLL_SPEED, WHEELS, FrictionCircle, friction_circle_tire, static_wheel_loads
 
-__all__ = ["RELOAD", "ROLL_SPEED", "SLIDE_SPEED", "WHEELS", "CrushMemory", "FaceCurve", "SeriesCurve",
-           "LinearToLimit", "bilinear_face", "campbell_face", "campbell_residual_crush", "coulomb_friction",
-           "crush_force", "curve_face", "friction_circle_tire", "series_curve", "side_force",
+__all__ = ["RELOAD", "ROLL_SPEED", "SLIDE_SPEED", "WHEELS", "CrushMemory", "FaceCurve", "FrictionCircle",
+           "LinearToLimit", "SeriesCurve", "bilinear_face", "campbell_face", "campbell_residual_crush",
+           "coulomb_friction", "crush_force", "curve_face", "friction_circle_tire", "series_curve", "side_force",
            "stack_faces", "static_wheel_loads", "tire_force"]

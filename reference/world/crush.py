@@ -105,6 +105,21 @@ class SeriesCurve(NamedTuple):
     """dF/dC past the last vertex [lb/in], (N,); 0 once the force is capped."""
     crush_1_slope: np.ndarray
     """dC1/dC past the last vertex [-], (N,)."""
+    segments: np.ndarray
+    """(N, V, 5): at each vertex its C, F, C1 and the slopes dF/dC, dC1/dC up to the next
+    vertex (past the last: `force_slope`, `crush_1_slope`), so that one lookup a pair
+    gives the piece a crush lies on."""
+
+    @classmethod
+    def of(cls, crush, force, crush_1, force_slope, crush_1_slope) -> SeriesCurve:
+        """The curve of these vertices and slopes past the last, its `segments` worked out."""
+        span = np.diff(crush, axis=1)
+        rising = span > 0  # a zero span is never the piece a crush lies on: its end is
+        rates = [np.concatenate([np.where(rising, np.diff(ys, axis=1) / np.where(rising, span, 1.0), 0.0),
+                                 slope[:, None]], axis=1)
+                 for ys, slope in ((force, force_slope), (crush_1, crush_1_slope))]
+        return cls(crush, force, crush_1, force_slope, crush_1_slope,
+                   np.stack([crush, force, crush_1, *rates], axis=2))
 
 
 def _field(name: str, unit: str, lo: float, hi: float, lo_open: bool, hi_open: bool) -> Field:
@@ -344,7 +359,7 @@ def series_curve(face_1: FaceCurve, face_2: FaceCurve | None = None, width=None)
     f1, s1 = _scaled(face_1, width)
     c1 = face_1.crush
     if face_2 is None:  # a rigid barrier: F = f(C), all crush in the face
-        return SeriesCurve(c1, f1, c1, s1, np.ones(face_1.n))
+        return SeriesCurve.of(c1, f1, c1, s1, np.ones(face_1.n))
     f2, s2 = _scaled(face_2, width)
     c2 = face_2.crush
     top_1 = np.where(s1 > 0, np.inf, f1[:, -1])
@@ -380,26 +395,16 @@ def series_curve(face_1: FaceCurve, face_2: FaceCurve | None = None, width=None)
         spring = np.where(rising, s1 * s2 / (s1 + s2), 0.0)
         rise_1 = s2 / (s1 + s2)
     rate_1 = np.where(rising, rise_1, np.where(last_1 & last_2, share[:, 0], np.where(last_1, 1.0, 0.0)))
-    return SeriesCurve(crush, force, crush_1, spring, rate_1)
+    return SeriesCurve.of(crush, force, crush_1, spring, rate_1)
 
 
 def _along(x, curve: SeriesCurve):
-    """Force and face 1's crush of `curve` at total crush `x` [in], (N,)."""
-    xs = curve.crush
-    v = xs.shape[1]
-    j = (xs <= x[:, None]).sum(axis=1) - 1
-    k = np.minimum(np.maximum(j, 0), v - 2)
-    rows = np.arange(xs.shape[0])
-    x0 = xs[rows, k]
-    span = xs[rows, k + 1] - x0
-    t = (x - x0) / np.where(span > 0, span, 1.0)
-    past = x - xs[:, -1]
-    ray = j >= v - 1
-    out = []
-    for ys, slope in ((curve.force, curve.force_slope), (curve.crush_1, curve.crush_1_slope)):
-        y0 = ys[rows, k]
-        out.append(np.where(ray, ys[:, -1] + slope * past, y0 + t * (ys[rows, k + 1] - y0)))
-    return out
+    """Force and face 1's crush of `curve` at total crush `x` [in], (N,): on the piece from
+    the last vertex at or below x (the first, below the first)."""
+    last = (curve.crush <= x[:, None]).sum(axis=1) - 1
+    piece = curve.segments[np.arange(len(x)), np.maximum(last, 0)]
+    past = x - piece[:, 0]
+    return piece[:, 1] + piece[:, 3] * past, piece[:, 2] + piece[:, 4] * past
 
 
 def crush_force(crush, memory: CrushMemory, curve: SeriesCurve, *, reload: float = RELOAD, closing=True):
@@ -420,7 +425,7 @@ def crush_force(crush, memory: CrushMemory, curve: SeriesCurve, *, reload: float
     reload : float
         Growth of C past its largest value [in] that does not yet count as
         loading (`RELOAD`); 0 reproduces CTFORC 280 exactly.
-    closing : ndarray of bool, optional
+    closing : bool or ndarray of bool, optional
         Whether the faces approach each other along the crush direction (the
         normal relative velocity at the contact); where not, the crush does not
         load even past its maximum.  In the report the penetration grows only
@@ -474,7 +479,7 @@ def crush_force(crush, memory: CrushMemory, curve: SeriesCurve, *, reload: float
     array([0.])
     """
     loading = (crush > memory.crush_max + reload) & closing  # CTFORC 280
-    if not loading.any():  # CTFORC 290-330 for every pair: no force, the memory as it was
+    if not np.count_nonzero(loading):  # CTFORC 290-330 for every pair: no force, the memory as it was
         return np.zeros(np.shape(crush)), memory
     force, crush_1 = _along(crush, curve)
     return (

@@ -3,7 +3,8 @@
 - The report's lateral tire law per lumped axle (Sec. 3.5, Fig. III-6c) is
   `reference.side_impact.laws.tire_force`, used as it is.
 - `friction_circle_tire`: one wheel's longitudinal braking and lateral
-  cornering force, their resultant within mu N, a locked wheel sliding.
+  cornering force, their resultant within mu N, a locked wheel sliding;
+  `FrictionCircle`, the same tires made once and stepped.
 - `static_wheel_loads`: the normal load of each wheel from the static
   axle split.
 
@@ -18,6 +19,8 @@ References
 """
 
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import numpy as np
 
@@ -133,15 +136,47 @@ def friction_circle_tire(u, v, normal, cornering, mu, brake, *, roll_speed: floa
     >>> np.round(np.hypot(fx, fy), 1)  # the rear's resultant is mu N
     array([ 85.9,  85.9, 525. , 525. ])
     """
-    limit = mu * normal
-    cornering_rad = units.lb_per_rad_from_lb_per_deg(cornering)  # CTDVIN 480
-    along = np.maximum(np.abs(u), roll_speed)
-    fx = -brake * limit * u / along
-    side_grip = limit * np.sqrt(np.maximum(1.0 - brake * brake, 0.0))
-    fy = np.maximum(np.minimum(-cornering_rad * np.arctan2(v, along), side_grip), -side_grip)
-    locked = brake >= 1.0
-    if locked.any():
-        sliding = np.maximum(np.hypot(u, v), roll_speed)
-        fx = np.where(locked, -limit * u / sliding, fx)
-        fy = np.where(locked, -limit * v / sliding, fy)
-    return fx, fy
+    return FrictionCircle.of(normal, cornering, mu, brake, roll_speed=roll_speed).forces(u, v)
+
+
+class FrictionCircle(NamedTuple):
+    """A batch of friction-circle tires with what of `friction_circle_tire` does not
+    depend on the motion worked out once: a vehicle's tires are made once, their forces
+    taken at every step (`forces`)."""
+
+    braking: np.ndarray
+    """-b mu N [lb], the braking force at full speed against u > 0; -mu N where locked."""
+    cornering: np.ndarray
+    """-C_alpha [lb/rad]."""
+    grip: np.ndarray
+    """mu N sqrt(1 - b^2) [lb], the side grip left by the braking."""
+    sliding: np.ndarray
+    """-mu N [lb], the force of a locked wheel against its sliding."""
+    locked: np.ndarray
+    """b >= 1 (bool)."""
+    any_locked: bool
+    roll_speed: float
+
+    @classmethod
+    def of(cls, normal, cornering, mu, brake, *, roll_speed: float = ROLL_SPEED) -> FrictionCircle:
+        """The tires of normal load `normal`, cornering stiffness `cornering` [lb/deg],
+        friction `mu` and braking fraction `brake` (as `friction_circle_tire`)."""
+        normal, cornering, mu, brake = np.broadcast_arrays(*(np.asarray(x, dtype=np.float64)
+                                                             for x in (normal, cornering, mu, brake)))
+        limit = mu * normal
+        cornering_rad = units.lb_per_rad_from_lb_per_deg(cornering)  # CTDVIN 480
+        locked = brake >= 1.0
+        return cls(np.where(locked, -limit, -brake * limit), -cornering_rad,
+                   limit * np.sqrt(np.maximum(1.0 - brake * brake, 0.0)), -limit, locked, bool(locked.any()),
+                   roll_speed)
+
+    def forces(self, u, v):
+        """Force on each wheel along and across its heading [lb] at wheel-centre velocity
+        `u`, `v` [in/s] (the law: `friction_circle_tire`).  A locked wheel's force is its
+        braking force turned against the sliding: both divide by the speed they act on."""
+        along = np.maximum(np.abs(u), self.roll_speed)
+        fy = np.maximum(np.minimum(self.cornering * np.arctan2(v, along), self.grip), -self.grip)
+        if not self.any_locked:
+            return self.braking * u / along, fy
+        speed = np.where(self.locked, np.maximum(np.hypot(u, v), self.roll_speed), along)
+        return self.braking * u / speed, np.where(self.locked, self.sliding * v / speed, fy)

@@ -98,6 +98,8 @@ def run_scene(scene: Scene) -> SceneRun:
     record = np.empty((n + 1, len(names)))
     contact_rows: list[list] = []
     record[0] = _row(world, None)
+    energy = _energy_terms(world, names)
+    _fill_kinetic_energy(record[:1], energy)
     steps = 0
     status = 0
     checked = 0
@@ -108,6 +110,7 @@ def run_scene(scene: Scene) -> SceneRun:
         _contact_rows(world, k, contact_rows)
         steps = k
         if k - checked >= FINITE_CHECK or k == n:
+            _fill_kinetic_energy(record[checked + 1:k + 1], energy)
             bad = np.flatnonzero(~np.isfinite(record[checked + 1:k + 1]).all(axis=1))
             if len(bad):
                 steps, status = checked + 1 + int(bad[0]), -1
@@ -116,34 +119,61 @@ def run_scene(scene: Scene) -> SceneRun:
         if world.all_at_rest():
             status = 1
             break
-    if status == 1 and not np.isfinite(record[checked + 1:steps + 1]).all():
-        status = -1
-    record = record[:steps + 1]
+    if status == 1:
+        _fill_kinetic_energy(record[checked + 1:steps + 1], energy)
+        if not np.isfinite(record[checked + 1:steps + 1]).all():
+            status = -1
+    record = dict(zip(names, record[:steps + 1].T.copy()))
     contacts = tuple(_contact_summary(world, pair, contact_rows[pair.index] if pair.index < len(contact_rows) else [])
                      for pair in world.contacts)
     events = sorted([*world.events, *((c["max_crush_s"], "max crush", tuple(c["bodies"])) for c in contacts)],
                     key=lambda e: e[0])
     for c in world.wall_contacts:
         c.pop("open", None)
-    return SceneRun(scene, dict(zip(names, record.T.copy())), contacts, tuple(events), tuple(world.wall_contacts),
+    return SceneRun(scene, record, contacts, tuple(events), tuple(world.wall_contacts),
                     status, round(scene.print_period / scene.dt))
 
 
 def _row(world: SandboxSpace, previous) -> list[float]:
-    """The record of the step just taken (the bodies' state after it, its forces)."""
+    """The record of the step just taken (the bodies' state after it, its forces); the
+    kinetic energy left 0, for `_fill_kinetic_energy` to work out from the velocities."""
     row = [world.t]
-    for k, (state, (m, moment)) in enumerate(zip(world.after, world.masses)):
-        fx, fy, mz = world.vehicle_force[k]
-        row += [*state, fx / m, fy / m, mz / moment, *world.collision_force[k], *world.tire_force[k]]
+    for state, (m, moment), force, collision, tire in zip(world.after, world.masses, world.vehicle_force,
+                                                         world.collision_force, world.tire_force):
+        row += state
+        row += (force[0] / m, force[1] / m, force[2] / moment)
+        row += collision
+        row += tire
     for k, ((x, y, _, vx, vy, _), m) in enumerate(zip(world.occupants_after, world.occupant_masses)):
         if previous is None:
             ax, ay = world.occupant_force[k][0] / m, world.occupant_force[k][1] / m
         else:
             ax, ay = (vx - previous[k][3]) / world.dt, (vy - previous[k][4]) / world.dt
-        row += [x, y, vx, vy, ax, ay, *world.restraint[k]]
+        row += (x, y, vx, vy, ax, ay)
+        row += world.restraint[k]
     w = world.work
-    row += [w["crush"], w["tangential"], w["tires"], w["restraint"], world.kinetic_energy()]
+    row += (w["crush"], w["tangential"], w["tires"], w["restraint"], 0.0)
     return row
+
+
+def _energy_terms(world: SandboxSpace, names: tuple[str, ...]) -> list[tuple[float, float, int, int, int | None]]:
+    """For each body its mass, yaw moment of inertia and the record's columns of its
+    velocity and yaw rate (None for an occupant)."""
+    column = {name: k for k, name in enumerate(names)}
+    terms = [(m, moment, column[f"{v.name}.vx"], column[f"{v.name}.vy"], column[f"{v.name}.yaw_rate"])
+             for v, (m, moment) in zip(world.scene.vehicles, world.masses)]
+    return terms + [(m, 0.0, column[f"{o.name}.vx"], column[f"{o.name}.vy"], None)
+                    for o, m in zip(world.scene.occupants, world.occupant_masses)]
+
+
+def _fill_kinetic_energy(rows: np.ndarray, terms) -> None:
+    """The last column of the record's `rows`: the kinetic energy of every body [lb-in]."""
+    energy = np.zeros(len(rows))
+    for m, moment, vx, vy, w in terms:
+        energy += 0.5 * m * (rows[:, vx] ** 2 + rows[:, vy] ** 2)
+        if w is not None:
+            energy += 0.5 * moment * rows[:, w] ** 2
+    rows[:, -1] = energy
 
 
 def _contact_rows(world: SandboxSpace, k: int, rows: list[list]) -> None:

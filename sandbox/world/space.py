@@ -4,8 +4,8 @@ Pymunk carries every rigid body: each vehicle is a dynamic body with a box
 polygon, each occupant a point mass (``moment=inf``; a small circle when its
 compartment walls are physical), each barrier a static wall (a thick
 rectangle behind its face) or pole (a circle).  Pymunk's collision detection
-says which shapes touch; its handlers set ``arbiter.process_collision = False``
-so that it applies no rigid response.  The forces come from the laws in
+says which shapes touch; its ``begin`` handlers set ``arbiter.process_collision =
+False``, which holds until the pair separates, so that it applies no rigid response.  The forces come from the laws in
 `reference`, evaluated from the geometry of each overlap
 (`sandbox.world.geometry`):
 
@@ -57,12 +57,12 @@ from reference.side_impact.laws import (
 )
 from reference.world import (
     CrushMemory,
+    FrictionCircle,
     bilinear_face,
     campbell_face,
     coulomb_friction,
     crush_force,
     curve_face,
-    friction_circle_tire,
     series_curve,
     static_wheel_loads,
 )
@@ -92,7 +92,7 @@ def face_curve(face: Face):
     return campbell_face(face.a, face.b)
 
 
-@dataclass
+@dataclass(slots=True)
 class ContactPair:
     """One contact between two vehicles or a vehicle and a barrier: what was fixed at
     first contact, the laws' memory, and the record."""
@@ -140,11 +140,14 @@ class ContactPair:
 class _Tires:
     """The tires of the vehicles of one law, batched: the report's lumped axles (two per
     vehicle, on its centre line) or a friction circle per wheel (four per vehicle).  One
-    call of the law a step for all of them."""
+    call of the law a step for all of them.  The wheels' velocities along and across
+    their vehicles are a constant matrix J times the vehicles' (u, v, yaw rate) in their
+    frames; by virtual work J's transpose turns the wheels' forces into each vehicle's
+    force along, across and yaw moment."""
 
     def __init__(self, law: str, vehicles: list[tuple[int, object]]):
         self.law = law
-        self.index = np.array([k for k, _ in vehicles], dtype=int)
+        self.index = [k for k, _ in vehicles]
         rows = []
         for _, v in vehicles:
             t, a, b = v.tires, v.cg_to_front_axle, v.cg_to_rear_axle
@@ -156,39 +159,41 @@ class _Tires:
                                         loads):
                     rows.append((x, y, t.cornering, t.mu, t.braking, load))
         table = np.array(rows, dtype=float).reshape(-1, 6)
-        self.x, self.y = table[:, 0].copy(), table[:, 1].copy()
-        self.per_vehicle = k = 2 if law == "report" else 4
-        self.wheels = [(v, self.x[n * k:(n + 1) * k].tolist(), self.y[n * k:(n + 1) * k].tolist())
-                       for n, v in enumerate(self.index.tolist())]
+        self.wheels = n = len(table)
+        wheel = np.arange(n)
+        owner = 3 * (wheel // (2 if law == "report" else 4))
+        self.jacobian = jacobian = np.zeros((2 * n, 3 * len(vehicles)))
+        jacobian[wheel, owner] = 1.0  # u_wheel = u - r y
+        jacobian[wheel, owner + 2] = -table[:, 1]
+        jacobian[n + wheel, owner + 1] = 1.0  # v_wheel = v + r x
+        jacobian[n + wheel, owner + 2] = table[:, 0]
+        self.transpose = jacobian.T.copy()
         if law == "report":
             self.spring = LinearToLimit.of(table[:, 2], table[:, 3])
+            self.no_braking = np.zeros(n)
         else:
-            self.cornering, self.mu, self.braking, self.loads = (table[:, c].copy() for c in (2, 3, 4, 5))
+            self.tires = FrictionCircle.of(table[:, 5], table[:, 2], table[:, 3], table[:, 4])
 
-    def forces(self, state: list[tuple[float, ...]], resting: list[bool]):
-        """Each wheel's (or axle's) force along and across its vehicle [lb], as lists, and the
-        power it takes from the motion [lb-in/s], from the vehicles' `state`
-        (`SandboxSpace.state`); zero for a vehicle at rest."""
-        wheel_u, wheel_v = [], []
-        for k, xs, ys in self.wheels:
-            _, _, _, c, sn, vx, vy, r = state[k]
-            u, w = vx * c + vy * sn, vy * c - vx * sn  # the vehicle frame
-            wheel_u += [u - r * y for y in ys]
-            wheel_v += [w + r * x for x in xs]
-        u_array = np.array(wheel_u)
+    def forces(self, state: list[tuple[float, ...]], resting: list[bool]) -> tuple[list[float], float]:
+        """Each vehicle's tire force along and across it [lb] and yaw moment [lb-in], three
+        a vehicle in the order of `index`, and the power the tires take from the motion
+        [lb-in/s], from the vehicles' `state` (`SandboxSpace.state`); none on a vehicle at
+        rest (its wheels taken as standing, where both laws give no force)."""
+        motion = []
+        for k in self.index:
+            if resting[k]:
+                motion += (0.0, 0.0, 0.0)
+            else:
+                c, sn, vx, vy, r = state[k][3:]
+                motion += (vx * c + vy * sn, vy * c - vx * sn, r)  # the vehicle frame
+        velocity = self.jacobian.dot(motion)  # (ndarray.dot: a third of @'s overhead on a few numbers)
+        n = self.wheels
+        u, v = velocity[:n], velocity[n:]
         if self.law == "report":
-            fy = tire_force(np.array(wheel_v), np.abs(u_array), self.spring).tolist()  # CTFORC 700-820
-            fx = [0.0] * len(fy)
+            wheel = np.concatenate((self.no_braking, tire_force(v, np.abs(u), self.spring)))  # CTFORC 700-820
         else:
-            fx, fy = friction_circle_tire(u_array, np.array(wheel_v), self.loads, self.cornering, self.mu,
-                                          self.braking)
-            fx, fy = fx.tolist(), fy.tolist()
-        k = self.per_vehicle
-        for n, (vehicle, _, _) in enumerate(self.wheels):
-            if resting[vehicle]:
-                fx[n * k:(n + 1) * k] = fy[n * k:(n + 1) * k] = [0.0] * k
-        power = sum(a * u + b * v for a, b, u, v in zip(fx, fy, wheel_u, wheel_v))
-        return fx, fy, power
+            wheel = np.concatenate(self.tires.forces(u, v))
+        return self.transpose.dot(wheel).tolist(), float(wheel.dot(velocity))
 
 
 class SandboxSpace:
@@ -260,10 +265,8 @@ class SandboxSpace:
         # ... per occupant the restraint's pull [fx, fy] (ground) and dx, dy, bx, by (its vehicle's frame)
         self.occupant_force = [[0.0, 0.0] for _ in scene.occupants]
         self.restraint = [[0.0, 0.0, 0.0, 0.0] for _ in scene.occupants]
-        space.on_collision(VEHICLE, VEHICLE, begin=self._touch, pre_solve=self._keep_touching,
-                           separate=self._part)
-        space.on_collision(VEHICLE, BARRIER, begin=self._touch, pre_solve=self._keep_touching,
-                           separate=self._part)
+        space.on_collision(VEHICLE, VEHICLE, begin=self._touch, separate=self._part)
+        space.on_collision(VEHICLE, BARRIER, begin=self._touch, separate=self._part)
         if any(o.walls == "contact" for o in scene.occupants):
             space.on_collision(COMPARTMENT, OCCUPANT, begin=self._wall_begin, post_solve=self._wall_impulse,
                                separate=self._wall_end)
@@ -336,11 +339,8 @@ class SandboxSpace:
         return ("vehicles", min(a.index, b.index), max(a.index, b.index))
 
     def _touch(self, arbiter, space, data) -> None:
-        arbiter.process_collision = False
+        arbiter.process_collision = False  # Pymunk ignores the pair until it separates
         self.touching.add(self._key(arbiter))
-
-    def _keep_touching(self, arbiter, space, data) -> None:
-        arbiter.process_collision = False
 
     def _part(self, arbiter, space, data) -> None:
         self.touching.discard(self._key(arbiter))
@@ -361,6 +361,15 @@ class SandboxSpace:
     def velocity_at(self, k: int, point) -> tuple[float, float]:
         x, y, _, _, _, vx, vy, w = self.state[k]
         return (vx - w * (point[1] - y), vy + w * (point[0] - x))
+
+    def _relative_velocity(self, other: int | None, struck: int, point) -> tuple[float, float]:
+        """The velocity of the other body (None: a barrier) less the struck vehicle's at `point`."""
+        x, y, _, _, _, vx, vy, w = self.state[struck]
+        rx, ry = w * (point[1] - y) - vx, -w * (point[0] - x) - vy
+        if other is None:
+            return rx, ry
+        x, y, _, _, _, vx, vy, w = self.state[other]
+        return rx + vx - w * (point[1] - y), ry + vy + w * (point[0] - x)
 
     def _read_state(self) -> None:
         """Each vehicle's x, y, angle, cos, sin, vx, vy, yaw rate: the positions read from
@@ -468,7 +477,7 @@ class SandboxSpace:
         # line: once the other body slides off the face's end the chord shrinks to a sliver
         # while the overlap keeps its area
         fx, fy = poly[pair.struck_face]
-        deepest = max((fx - px) * nx + (fy - py) * ny for px, py in overlap)
+        deepest = max([(fx - px) * nx + (fy - py) * ny for px, py in overlap])
         crush = min(area / length, deepest)
         turned = self._turned(pair, nx, ny) if other is not None else None
         if turned is not None:
@@ -480,10 +489,9 @@ class SandboxSpace:
         if other is not None:
             pair.mid_other = self.to_local(other, mid)
         curve = pair.curve if not pair.per_width else series_curve(*pair.faces, width=np.array([length]))
-        ox, oy = self.velocity_at(other, centroid) if other is not None else (0.0, 0.0)
-        sx, sy = self.velocity_at(struck, centroid)
-        approach = (ox - sx) * nx + (oy - sy) * ny  # < 0: the other body moves into the struck face
-        force, memory = crush_force(np.array([crush]), pair.memory, curve, closing=np.array([approach < 0.0]))
+        rx, ry = self._relative_velocity(other, struck, centroid)
+        approach = rx * nx + ry * ny  # < 0: the other body moves into the struck face
+        force, memory = crush_force(np.array([crush]), pair.memory, curve, closing=approach < 0.0)
         f = float(force[0])
         self.work["crush"] -= f * approach * self.dt  # the power the force takes from the bodies
         pair.memory = memory
@@ -498,20 +506,18 @@ class SandboxSpace:
             tangential, pair.side_max, pair.side_min = side_force(np.array([slide]), pair.side_max, pair.side_min,
                                                                   self.side_spring, np.array([True]))
             ft = float(tangential[0])
-        ox, oy = self.velocity_at(other, mid) if other is not None else (0.0, 0.0)
-        sx, sy = self.velocity_at(struck, mid)
-        sliding = (ox - sx) * tx + (oy - sy) * ty
+        rx, ry = self._relative_velocity(other, struck, mid)
+        sliding = rx * tx + ry * ty
         if self.side_spring is None:  # (no normal force, no friction: the law's mu N v / |v| is 0)
             ft = float(coulomb_friction(np.array([sliding]), np.array([f]), self.scene.contact.friction)[0]) if f \
                 else 0.0
         self.work["tangential"] -= ft * sliding * self.dt
         pair.slide, pair.tangential = slide, ft
         # on the other body +F n at the centroid and ft t at the chord's midpoint; the struck body the opposite
+        fx, fy, gx, gy = f * nx, f * ny, ft * tx, ft * ty
         if other is not None:
-            add(other, f * nx, f * ny, centroid)
-            add(other, ft * tx, ft * ty, mid)
-        add(struck, -f * nx, -f * ny, centroid)
-        add(struck, -ft * tx, -ft * ty, mid)
+            add(other, fx, fy, centroid, gx, gy, mid)
+        add(struck, -fx, -fy, centroid, -gx, -gy, mid)
         return True
 
     # -- tires ----------------------------------------------------------------------
@@ -533,14 +539,11 @@ class SandboxSpace:
         """Every vehicle's tire forces, into `tire_force` (ground frame): one call of each
         tire law for all its vehicles."""
         for tires in self.tire_laws:
-            fx, fy, power = tires.forces(self.state, self.resting)
+            load, power = tires.forces(self.state, self.resting)
             self.work["tires"] -= power * self.dt
-            k = tires.per_vehicle
-            for n, (vehicle, xs, ys) in enumerate(tires.wheels):
+            for n, vehicle in enumerate(tires.index):
                 c, sn = self.state[vehicle][3:5]
-                ax, ay = fx[n * k:(n + 1) * k], fy[n * k:(n + 1) * k]
-                gx, gy = sum(ax), sum(ay)
-                moment = sum(x * b - y * a for x, y, a, b in zip(xs, ys, ax, ay))
+                gx, gy, moment = load[3 * n:3 * n + 3]
                 self.tire_force[vehicle] = [gx * c - gy * sn, gx * sn + gy * c, moment]
 
     # -- the step -------------------------------------------------------------------
@@ -553,19 +556,20 @@ class SandboxSpace:
         self.tire_force = [[0.0, 0.0, 0.0] for _ in range(n)]
         state = self.state
 
-        def add(k, fx, fy, point):
+        def add(k, fx, fy, point, gx, gy, at):
+            """On vehicle k the force (fx, fy) at `point` and (gx, gy) at `at` (ground frame)."""
             x, y = state[k][:2]
             total = collision[k]
-            total[0] += fx
-            total[1] += fy
-            total[2] += (point[0] - x) * fy - (point[1] - y) * fx
+            total[0] += fx + gx
+            total[1] += fy + gy
+            total[2] += (point[0] - x) * fy - (point[1] - y) * fx + (at[0] - x) * gy - (at[1] - y) * gx
 
         parted = [key for key in sorted(self.touching) if not self._contact(key, add)]
         for key in list(self.pairs):
             if key in parted or key not in self.touching:
                 self._separate(key)
         self._tires()
-        self.vehicle_force = [[a + b for a, b in zip(c, t)] for c, t in zip(self.collision_force, self.tire_force)]
+        self.vehicle_force = [[c[0] + t[0], c[1] + t[1], c[2] + t[2]] for c, t in zip(collision, self.tire_force)]
         if self.scene.occupants:
             self._restraints()
         if apply:  # through the properties' setters: pymunk's attribute guard costs as much again
@@ -584,15 +588,15 @@ class SandboxSpace:
         """Every occupant's restraint force (one call of the law for all) and reaction, and the
         compartment check (OC)."""
         occupants = self.scene.occupants
+        self.occupant_positions = positions = []
         dx, dy = [], []
-        self.occupant_positions = positions = [body.position for body in self.occupant_bodies]
-        for k, o in enumerate(occupants):
-            lx, ly = self.to_local(self.carrier[k], positions[k])
+        for body, carrier, o in zip(self.occupant_bodies, self.carrier, occupants):
+            positions.append(body.position)
+            lx, ly = self.to_local(carrier, positions[-1])
             dx.append(lx - o.position[0])
             dy.append(ly - o.position[1])
         bx, by, self.restraint_memory = restraint_force_elastic_plastic(np.array(dx), np.array(dy),
                                                                          self.restraint_spring, self.restraint_memory)
-        self.occupants_before = [(vx, vy) for *_, vx, vy, _ in self.occupants_after]
         for k, (o, fx, fy) in enumerate(zip(occupants, bx.tolist(), by.tolist())):
             x, y = dx[k], dy[k]
             self.restraint[k] = [x, y, fx, fy]
@@ -600,7 +604,7 @@ class SandboxSpace:
             c, sn = self.state[carrier][3:5]
             px, py = fx * c - fy * sn, fx * sn + fy * c
             self.occupant_force[k] = [px, py]
-            vx, vy = self.occupants_before[k]
+            vx, vy = self.occupants_after[k][3:5]  # (the last step's: the velocities the force acts on)
             power = px * vx + py * vy  # the restraint's power into the occupant ...
             if o.coupled:  # the reaction on the vehicle where the occupant is: no couple, L conserved
                 where = positions[k]
@@ -659,14 +663,5 @@ class SandboxSpace:
 
     def all_at_rest(self) -> bool:
         """Every vehicle that has moved is at rest, and no contact pushes on any."""
-        return (not any(p.force or p.tangential for p in self.pairs.values())
-                and all(r or not m for r, m in zip(self.resting, self.moved)))
-
-    def kinetic_energy(self) -> float:
-        """Of every body after the step [lb-in]."""
-        energy = 0.0
-        for (m, moment), (_, _, _, vx, vy, w) in zip(self.masses, self.after):
-            energy += 0.5 * (m * (vx * vx + vy * vy) + moment * w * w)
-        for m, (_, _, _, vx, vy, _) in zip(self.occupant_masses, self.occupants_after):
-            energy += 0.5 * m * (vx * vx + vy * vy)
-        return energy
+        return (all(r or not m for r, m in zip(self.resting, self.moved))
+                and not any(p.force or p.tangential for p in self.pairs.values()))
