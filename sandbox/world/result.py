@@ -4,7 +4,7 @@
 at every integration step in the model's units (`histories`), its contacts
 (who hit whom, on which faces, when, how hard) and its events.  The JSON
 (`summary_dict`) and the CSV (`table`, one row per print period) convert at
-the edge: the JSON's keys carry their units (``delta_v_mph``,
+the edge, and `summary_text` tells a run in a few lines: the JSON's keys carry their units (``delta_v_mph``,
 ``max_crush_in``), the CSV's follow the scene's units (US: in, mph, lb; SI:
 m, km/h, N).  Angles are exact degrees (the scene reads them so).
 """
@@ -290,3 +290,34 @@ class SandboxResult(RunResult):
                 full[h["step"]] = h[name]
                 out[f"contact_{k}_{name}_{unit}"] = full[rows] * scale
         return out
+
+
+def summary_text(result: SandboxResult, i: int = 0) -> str:
+    """A scene's run in a few lines: each vehicle, occupant and contact, and the events."""
+    s = result.summary_dict(i)
+    lines = [f"{s['title'] or 'scene'}: {s['message']} (t = {s['end_s']:.3f} s)", "",
+             f"{'vehicle':>12} {'delta-V mph':>12} {'long.':>8} {'lat.':>8} {'peak g':>8} "
+             f"{'max crush in (face)':>22} {'rest at':>18}"]
+    for name, v in s["vehicles"].items():
+        crush = max(v["max_crush_in"].items(), key=lambda kv: kv[1])
+        rest = "at rest" if v["at_rest"] else "moving"
+        lines.append(f"{name:>12} {v['delta_v_mph']['magnitude']:>12.2f} {v['delta_v_mph']['longitudinal']:>8.2f} "
+                     f"{v['delta_v_mph']['lateral']:>8.2f} {v['peak_decel_g']:>8.2f} "
+                     f"{crush[1]:>14.2f} ({crush[0]:>5}) "
+                     f"{rest:>7} ({v['rest_position_in'][0]:.0f}, {v['rest_position_in'][1]:.0f})")
+    if s["occupants"]:
+        lines += ["", f"{'occupant':>12} {'first lat. g':>13} {'peak lat. g':>12} {'peak g':>8} {'excursion in':>13}"]
+        for name, o in s["occupants"].items():
+            lines.append(f"{name:>12} {o['first_peak_lateral_g']:>13.2f} {o['peak_lateral_g']:>12.2f} "
+                         f"{o['peak_g']:>8.2f} {o['max_excursion_in']:>13.2f}")
+    if s["contacts"]:
+        lines += ["", f"{'contact':>8} {'bodies':>28} {'faces':>14} {'start s':>8} {'max crush in':>13} "
+                      f"{'at s':>7} {'peak force lb':>14} {'end s':>7}"]
+        for k, c in enumerate(s["contacts"], start=1):
+            end = f"{c['end_s']:.3f}" if c["end_s"] is not None else "-"
+            faces = "/".join(f or "-" for f in c["faces"])
+            lines.append(f"{k:>8} {' / '.join(c['bodies']):>28} {faces:>14} {c['start_s']:>8.3f} "
+                         f"{c['max_crush_in']:>13.2f} {c['max_crush_s']:>7.3f} {c['peak_force_lb']:>14.0f} {end:>7}")
+    lines += ["", "events: " + ", ".join(f"{e['code']} {'/'.join(e['bodies'])} {e['time_s']:.3f}"
+                                        for e in s["events"]) if s["events"] else "events: none"]
+    return "\n".join(lines) + "\n"

@@ -19,7 +19,7 @@ from sandbox.io.load import load_scene
 from sandbox.io.scripts import run_named
 from sandbox.render.scene import gif_bytes, scene_png
 from sandbox.render.settings import GifSettings
-from sandbox.world import simulate
+from sandbox.world import simulate, summary_text
 
 HERE = Path(__file__).parent
 SCENES = ("appendix_a", "t_bone", "offset_frontal", "pole_side", "chain", "bumper_wall")
@@ -38,15 +38,7 @@ def run_scene(name: str, out: Path) -> None:
     write_atomic(paths["json"], json_text(result))
     write_atomic(paths["png"], scene_png(result))
     write_atomic(paths["gif"], gif_bytes(result, settings=PLAYBACK.get(name, RUN_OUT)))
-    summary = result.summary_dict()
-    crushes = "; ".join(f"{' / '.join(c['bodies'])} {c['max_crush_in']:.1f} in at {c['max_crush_s']:.3f} s"
-                        for c in summary["contacts"])
-    dv = ", ".join(f"{n} {v['delta_v_mph']['magnitude']:.1f}" for n, v in summary["vehicles"].items())
-    print(f"{name}: {scene.title}\n  ends at {summary['end_s']:.3f} s ({summary['message']})\n"
-          f"  crush: {crushes}\n  delta-V [mph]: {dv}")
-    for occupant, o in summary["occupants"].items():
-        print(f"  {occupant}: first lateral peak {o['first_peak_lateral_g']:.1f} g, "
-              f"excursion {o['max_excursion_in']:.1f} in")
+    print(f"{name}: {summary_text(result)}")
 
 
 def main(argv=None) -> None:

@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 
 from sandbox.cli import main
-from tests.helpers import ROOT
+from tests.helpers import MINIMAL_FRAME, ROOT
 
 BUMPER = ROOT / "scenarios" / "frames" / "bumper.toml"
 PROBLEM_1 = ROOT / "scenarios" / "springs" / "problem1.toml"
@@ -205,51 +205,6 @@ def test_springs_huge_states_are_refused(capsys, tmp_path, extra, words):
     refused(capsys, "springs", deck, "--csv", tmp_path / "o.csv", "--json", tmp_path / "o.json", words=words)
     assert files(tmp_path) == ["d.toml"]
 
-
-MINIMAL_FRAME = """units = "kip-in"
-[[node]]
-id = 1
-x = 0.0
-y = 0.0
-[[node]]
-id = 2
-x = 100.0
-y = 0.0
-[[node]]
-id = 3
-x = 200.0
-y = 0.0
-[[member]]
-id = 1
-i = 1
-j = 2
-E = 29000.0
-A = 10.0
-I = 100.0
-Mp = 1000.0
-[[member]]
-id = 2
-i = 2
-j = 3
-E = 29000.0
-A = 10.0
-I = 100.0
-Mp = 1000.0
-[[support]]
-node = 1
-fix = ["x", "y", "rz"]
-[[support]]
-node = 3
-fix = ["x", "y", "rz"]
-[[load]]
-node = 2
-fx = 0.0
-fy = -1.0
-mz = 0.0
-[control]
-node = 2
-dof = "y"
-"""
 
 BAD_FRAMES = {
     "id as a list": (("id = 2\nx = 100.0", "id = [2]\nx = 100.0"), ["id = [2]", "not an integer"]),

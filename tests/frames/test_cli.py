@@ -11,53 +11,9 @@ import pytest
 from reference import units
 from reference.frames.crush import CrushCurve
 from sandbox.cli import main
-from tests.helpers import ROOT, read_tsv
+from tests.helpers import MINIMAL_FRAME, ROOT, read_tsv
 
 BUMPER = ROOT / "scenarios" / "frames" / "bumper.toml"
-MINIMAL = """units = "kip-in"
-[[node]]
-id = 1
-x = 0.0
-y = 0.0
-[[node]]
-id = 2
-x = 100.0
-y = 0.0
-[[node]]
-id = 3
-x = 200.0
-y = 0.0
-[[member]]
-id = 1
-i = 1
-j = 2
-E = 29000.0
-A = 10.0
-I = 100.0
-Mp = 1000.0
-[[member]]
-id = 2
-i = 2
-j = 3
-E = 29000.0
-A = 10.0
-I = 100.0
-Mp = 1000.0
-[[support]]
-node = 1
-fix = ["x", "y", "rz"]
-[[support]]
-node = 3
-fix = ["x", "y", "rz"]
-[[load]]
-node = 2
-fx = 0.0
-fy = -1.0
-mz = 0.0
-[control]
-node = 2
-dof = "y"
-"""
 
 
 def run(capsys, *args):
@@ -73,7 +29,7 @@ def test_the_issues_minimum_schema_and_outputs(capsys, tmp_path):
     """A fixed-fixed beam loaded at mid-span: first hinges at the ends at 8 Mp / L, collapse
     at 8 Mp / L too (the three hinges form together); JSON keys, CSV curve, PNG, GIF."""
     path = tmp_path / "beam.toml"
-    path.write_text(MINIMAL)
+    path.write_text(MINIMAL_FRAME)
     out = {k: tmp_path / f"b.{k}" for k in ("json", "csv", "png", "gif")}
     code, text, err = run(capsys, path, "--json", out["json"], "--csv", out["csv"], "--png", out["png"],
                           "--gif", out["gif"], "--crush", tmp_path / "b.crush.toml")
@@ -99,15 +55,15 @@ def test_angle_option(capsys, tmp_path):
 
 
 @pytest.mark.parametrize("text, args, words", [
-    (MINIMAL.replace("j = 2\nE", "j = 7\nE", 1), [], ["member 1", "node 7 does not exist"]),
-    (MINIMAL.replace("x = 100.0", "x = 0.0"), [], ["member 1", "zero length"]),
-    (MINIMAL.replace("Mp = 1000.0", "Mp = 0.0", 1), [], ["member 1: Mp = 0.0"]),
-    (MINIMAL.replace("I = 100.0", "I = -100.0", 1), [], ["member 1: I = -100.0"]),
-    (MINIMAL.replace('fix = ["x", "y", "rz"]', 'fix = ["y"]'), [], ["mechanism before any hinge"]),
-    (MINIMAL.replace("fy = -1.0", "fy = 0.0"), [], ["no load"]),
-    (MINIMAL.replace('dof = "y"', 'dof = "w"'), [], ["control dof 'w'"]),
-    (MINIMAL, ["--angle", "east"], ["--angle 'east' is not a number"]),
-    ("colour = 1\n" + MINIMAL, [], ["unknown key 'colour'"]),
+    (MINIMAL_FRAME.replace("j = 2\nE", "j = 7\nE", 1), [], ["member 1", "node 7 does not exist"]),
+    (MINIMAL_FRAME.replace("x = 100.0", "x = 0.0"), [], ["member 1", "zero length"]),
+    (MINIMAL_FRAME.replace("Mp = 1000.0", "Mp = 0.0", 1), [], ["member 1: Mp = 0.0"]),
+    (MINIMAL_FRAME.replace("I = 100.0", "I = -100.0", 1), [], ["member 1: I = -100.0"]),
+    (MINIMAL_FRAME.replace('fix = ["x", "y", "rz"]', 'fix = ["y"]'), [], ["mechanism before any hinge"]),
+    (MINIMAL_FRAME.replace("fy = -1.0", "fy = 0.0"), [], ["no load"]),
+    (MINIMAL_FRAME.replace('dof = "y"', 'dof = "w"'), [], ["control dof 'w'"]),
+    (MINIMAL_FRAME, ["--angle", "east"], ["--angle 'east' is not a number"]),
+    ("colour = 1\n" + MINIMAL_FRAME, [], ["unknown key 'colour'"]),
 ])
 def test_bad_frames_one_line(capsys, tmp_path, text, args, words):
     path = tmp_path / "f.toml"

@@ -18,22 +18,12 @@ from pathlib import Path
 from sandbox.io.load import load_scene
 from sandbox.render.scene import gif_bytes, scene_png
 from sandbox.render.settings import GifSettings
-from sandbox.world import simulate
+from sandbox.world import simulate, summary_text
 
 ROOT = next(p for p in (Path.cwd(), *Path.cwd().parents) if (p / "scenarios").is_dir())  # the checkout
 scene = load_scene(ROOT / "scenarios" / "sandbox" / "pole_side.toml")
 result = simulate(scene)
-summary = result.summary_dict()
-print(f"{scene.title}\nends at {summary['end_s']:.3f} s: {summary['message']}")
-for c in summary["contacts"]:
-    print(f"contact {' / '.join(c['bodies'])} ({' / '.join(face or 'rigid' for face in c['faces'])} faces): crush {c['max_crush_in']:.2f} in "
-          f"at {c['max_crush_s']:.4f} s, peak force {c['peak_force_lb']:,.0f} lb")
-for name, v in summary["vehicles"].items():
-    x, y = v["rest_position_in"]
-    print(f"{name}: delta-V {v['delta_v_mph']['magnitude']:.1f} mph, peak deceleration {v['peak_decel_g']:.1f} g, "
-          f"ends at ({x:.0f}, {y:.0f}) in heading {v['rest_heading_deg']:.1f} deg")
-for name, o in summary["occupants"].items():
-    print(f"{name}: first lateral peak {o['first_peak_lateral_g']:.1f} g, excursion {o['max_excursion_in']:.1f} in")
+print(summary_text(result))
 
 # %%
 # The top view, to scale (100 frames per simulated second at 0.2x): each vehicle with its crush drawn as a dent
