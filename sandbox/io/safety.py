@@ -9,7 +9,7 @@ anything runs and refuses, with a one-line `InputError`:
 - an existing file that holds something other than this program's output of
   the same kind (the kind is told from the first `SNIFF_BYTES` bytes only),
   or that is read-only;
-- a file in a folder that does not exist or is not writable;
+- a file in a folder that does not exist or where no file can be made (tried);
 - two outputs onto one file, or an output onto one of the run's inputs.
 
 ``-`` is standard output, for the text kinds (CSV, JSON, TOML, printouts).
@@ -18,7 +18,8 @@ next to it, so the link stays and no rename crosses a file system.
 
 `write_outputs` then makes every output's content first and writes them
 after, each atomically (a temporary file beside the target, then a rename):
-an error while making any output leaves every file as it was.  A new file
+an error while making any output leaves every file as it was, and one that
+stops a write (a full disk) leaves that file as it was and says so in one line.  A new file
 gets the ordinary mode (0666 less the umask); a replaced file keeps its mode.
 """
 
@@ -113,6 +114,17 @@ def ordinary_mode() -> int:
     return 0o666 & ~mask
 
 
+def _probe(folder: Path, where: str) -> None:
+    """That a file can be made in `folder`, by making one and removing it: permissions
+    alone do not tell (root passes them on a read-only mount, /proc or /sys)."""
+    try:
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=".crash-sandbox-probe.", suffix=".tmp")
+    except OSError as exc:
+        raise InputError(f"{where}: folder {folder} is not writable ({exc.strerror})") from None
+    os.close(fd)
+    os.unlink(tmp)
+
+
 def _check_one(out: Output, protected: set[Path]) -> Target:
     where = f"{out.option} {out.path}"
     if str(out.path) == STDOUT:
@@ -126,8 +138,7 @@ def _check_one(out: Output, protected: set[Path]) -> Target:
     parent = real.parent
     if not parent.is_dir():
         raise InputError(f"{where}: folder {parent} does not exist")
-    if not os.access(parent, os.W_OK):
-        raise InputError(f"{where}: folder {parent} is not writable")
+    _probe(parent, where)
     try:
         info = os.stat(real)
     except FileNotFoundError:
@@ -195,8 +206,12 @@ def write_outputs(jobs: Iterable[tuple[Target, Callable[[], bytes | str | Iterab
     for target, data in made:
         if target.path is None:
             _write_stream(data)
-        else:
+            continue
+        try:
             write_atomic(target.path, data, mode=target.mode)
+        except OSError as exc:  # a disk filled, a folder gone since the check: the file is as it was
+            raise InputError(f"{target.output.option} {target.output.path}: cannot be written "
+                             f"({exc.strerror or exc})") from None
 
 
 def _pieces(data: bytes | str | Iterable[str]) -> Iterable[bytes | str]:

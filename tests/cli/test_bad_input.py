@@ -21,6 +21,7 @@ from sandbox.cli import main
 from tests.helpers import MINIMAL_FRAME, ROOT
 
 BUMPER = ROOT / "scenarios" / "frames" / "bumper.toml"
+SCENES = ROOT / "scenarios" / "sandbox"
 PROBLEM_1 = ROOT / "scenarios" / "springs" / "problem1.toml"
 
 
@@ -142,6 +143,37 @@ def test_a_read_only_file_is_not_replaced(capsys, tmp_path):
     before = path.read_bytes()
     refused(capsys, "side", "--quiet", "--set", "16=30", "--csv", path, words=["read-only"])
     assert path.read_bytes() == before
+
+
+@pytest.mark.parametrize("folder", ["/proc", "/sys"])
+def test_a_folder_where_no_file_can_be_made_is_refused_before_the_run(capsys, folder):
+    """Permissions alone pass there for root; the check makes a file to find out."""
+    if not os.path.isdir(folder):
+        pytest.skip(f"{folder} does not exist here")
+    refused(capsys, "sandbox", SCENES / "appendix_a.toml", "--gif", f"{folder}/x.gif",
+            words=["--gif", f"folder {folder} is not writable"])
+
+
+def test_a_write_that_fails_midway_is_one_line_and_leaves_the_file(capsys, tmp_path, monkeypatch):
+    """A disk that fills while writing: exit 2, one line, the earlier file as it was."""
+    import errno
+
+    from sandbox.io import safety
+
+    path = tmp_path / "kept.csv"
+    cli(capsys, "side", "--quiet", "--csv", path)
+    before = path.read_bytes()
+    real_replace = os.replace
+
+    def full_disk(src, dst):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    monkeypatch.setattr(safety.os, "replace", full_disk)
+    refused(capsys, "side", "--quiet", "--set", "16=30", "--csv", path,
+            words=["--csv", "cannot be written", "No space left on device"])
+    monkeypatch.setattr(safety.os, "replace", real_replace)
+    assert path.read_bytes() == before
+    assert files(tmp_path) == ["kept.csv"]
 
 
 def test_only_the_formats_this_program_writes_are_replaced(capsys, tmp_path):
