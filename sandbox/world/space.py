@@ -4,8 +4,9 @@ Pymunk carries every rigid body: each vehicle is a dynamic body with a box
 polygon, each occupant a point mass (``moment=inf``; a small circle when its
 compartment walls are physical), each barrier a static wall (a thick
 rectangle behind its face) or pole (a circle).  Pymunk's collision detection
-says which shapes touch; its ``begin`` handlers set ``arbiter.process_collision =
-False``, which holds until the pair separates, so that it applies no rigid response.  The forces come from the laws in
+says which shapes touch; its ``begin`` handlers set
+``arbiter.process_collision = False``, which holds until the pair separates, so
+that it applies no rigid response.  The forces come from the laws in
 `reference`, evaluated from the geometry of each overlap
 (`sandbox.world.geometry`):
 
@@ -186,7 +187,7 @@ class _Tires:
             else:
                 c, sn, vx, vy, r = state[k][3:]
                 motion += (vx * c + vy * sn, vy * c - vx * sn, r)  # the vehicle frame
-        velocity = self.jacobian.dot(motion)  # (ndarray.dot: a third of @'s overhead on a few numbers)
+        velocity = self.jacobian.dot(motion)  # (ndarray.dot: half the overhead of @ on a few numbers)
         n = self.wheels
         u, v = velocity[:n], velocity[n:]
         if self.law == "report":
@@ -364,12 +365,11 @@ class SandboxSpace:
 
     def _relative_velocity(self, other: int | None, struck: int, point) -> tuple[float, float]:
         """The velocity of the other body (None: a barrier) less the struck vehicle's at `point`."""
-        x, y, _, _, _, vx, vy, w = self.state[struck]
-        rx, ry = w * (point[1] - y) - vx, -w * (point[0] - x) - vy
+        sx, sy = self.velocity_at(struck, point)
         if other is None:
-            return rx, ry
-        x, y, _, _, _, vx, vy, w = self.state[other]
-        return rx + vx - w * (point[1] - y), ry + vy + w * (point[0] - x)
+            return -sx, -sy
+        ox, oy = self.velocity_at(other, point)
+        return ox - sx, oy - sy
 
     def _read_state(self) -> None:
         """Each vehicle's x, y, angle, cos, sin, vx, vy, yaw rate: the positions read from
