@@ -16,6 +16,7 @@ from sandbox.io.safety import (
     InputError,
     Output,
     check_outputs,
+    check_writable_folder,
     write_outputs,
 )
 
@@ -64,8 +65,7 @@ def _folder_to_make(folder: str | None) -> Path | None:
         return None
     if not real.parent.is_dir():
         raise InputError(f"--figures {folder}: folder {real.parent} does not exist")
-    if not os.access(real.parent, os.W_OK):
-        raise InputError(f"--figures {folder}: folder {real.parent} is not writable")
+    check_writable_folder(real.parent, f"--figures {folder}")
     return real
 
 

@@ -4,6 +4,7 @@
 from sandbox.io.load import (
     load_deck,
     load_frame,
+    load_scene,
     load_side_input,
     load_spring_deck,
     read_text,

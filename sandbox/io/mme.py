@@ -32,6 +32,7 @@ import numpy as np
 from reference import units
 from reference.core import InputError
 from reference.severity.filters import cfc_filter
+from sandbox.io.safety import check_writable_folder
 
 FILTER_CLASS = {None: "0", 1000: "A", 600: "B", 180: "C", 60: "D"}
 MAX_OBJECTS = 9
@@ -96,6 +97,7 @@ def check_folder(path: str | os.PathLike) -> Path:
                          "overwritten)")
     if not path.parent.is_dir():
         raise InputError(f"--mme {path}: its parent folder {path.parent} does not exist")
+    check_writable_folder(path.parent, f"--mme {path}")
     return path
 
 

@@ -114,7 +114,7 @@ def ordinary_mode() -> int:
     return 0o666 & ~mask
 
 
-def _probe(folder: Path, where: str) -> None:
+def check_writable_folder(folder: Path, where: str) -> None:
     """That a file can be made in `folder`, by making one and removing it: permissions
     alone do not tell (root passes them on a read-only mount, /proc or /sys)."""
     try:
@@ -138,7 +138,7 @@ def _check_one(out: Output, protected: set[Path]) -> Target:
     parent = real.parent
     if not parent.is_dir():
         raise InputError(f"{where}: folder {parent} does not exist")
-    _probe(parent, where)
+    check_writable_folder(parent, where)
     try:
         info = os.stat(real)
     except FileNotFoundError:

@@ -146,12 +146,17 @@ def test_a_read_only_file_is_not_replaced(capsys, tmp_path):
 
 
 @pytest.mark.parametrize("folder", ["/proc", "/sys"])
-def test_a_folder_where_no_file_can_be_made_is_refused_before_the_run(capsys, folder):
-    """Permissions alone pass there for root; the check makes a file to find out."""
+@pytest.mark.parametrize("command, option", [(("sandbox", SCENES / "appendix_a.toml"), "--gif"),
+                                             (("side", "--quiet"), "--mme"),
+                                             (("study", "table-iii-3"), "--figures")])
+def test_a_folder_where_no_file_can_be_made_is_refused_before_the_run(capsys, tmp_path, folder, command, option):
+    """Permissions alone pass there for root; the check makes a file to find out.  Nothing
+    else asked for is written either."""
     if not os.path.isdir(folder):
         pytest.skip(f"{folder} does not exist here")
-    refused(capsys, "sandbox", SCENES / "appendix_a.toml", "--gif", f"{folder}/x.gif",
-            words=["--gif", f"folder {folder} is not writable"])
+    refused(capsys, *command, "--json", tmp_path / "o.json", option, f"{folder}/x",
+            words=[option, f"folder {folder} is not writable"])
+    assert files(tmp_path) == []
 
 
 def test_a_write_that_fails_midway_is_one_line_and_leaves_the_file(capsys, tmp_path, monkeypatch):
