@@ -56,9 +56,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def load(args):
     """The scene of the command line, with the run flags applied."""
     from sandbox.io.load import load_scene
+    from sandbox.world.scene import RUN_LIMITS
 
     scene = load_scene(args.scene)
-    run = {name: number(getattr(args, attr), flag, "s", "(0, 600]") for attr, flag, name in (
+    run = {name: number(getattr(args, attr), flag, "s", f"(0, {RUN_LIMITS[name]:g}]") for attr, flag, name in (
         ("dt", "--dt", "dt"), ("stop", "--stop", "stop"), ("print_period", "--print-period", "print_period"))
         if getattr(args, attr) is not None}
     return scene.with_run(**run) if run else scene

@@ -85,6 +85,8 @@ PRODUCTION = {"front": (4000.0, 120000.0), "rear": (4000.0, 120000.0), "left": (
 A deck, lines 20-23)."""
 DEFAULT_TIRES = {"law": "friction_circle", "cornering_stiffness": 250.0, "mu": 0.8, "braking": 0.0}
 """Tires left out: a friction circle per wheel, 250 lb/deg per tire, mu 0.8, rolling free."""
+RUN_LIMITS = {"dt": 0.01, "stop": 600.0, "print_period": 600.0}
+"""The largest [run] dt, stop and print_period [s] (each above 0)."""
 MAX_SIZE = 1e5
 """The largest coordinate of a scene [in]: about 2.5 km."""
 
@@ -320,9 +322,8 @@ class _Reader:
             self.fail("", f"title = {shown(title)} is not a string")
         self.system = self.choice(data, "units", "", UNIT_SYSTEMS, "US")
         run = self.table(data.get("run", {}), "[run]", ("dt", "stop", "print_period"))
-        dt = self.number(run, "dt", "[run]", "time", 0.0, 0.01, default=0.0005)
-        stop = self.number(run, "stop", "[run]", "time", 0.0, 600.0, default=3.0)
-        print_period = self.number(run, "print_period", "[run]", "time", 0.0, 600.0, default=0.01)
+        dt, stop, print_period = (self.number(run, name, "[run]", "time", 0.0, RUN_LIMITS[name], default=default)
+                                  for name, default in (("dt", 0.0005), ("stop", 3.0), ("print_period", 0.01)))
         every = print_period / dt
         if abs(every - round(every)) > 1e-9 * max(every, 1.0) or round(every) < 1:
             self.fail("[run]", f"print_period = {num(print_period)} s is not a whole number of steps "

@@ -180,6 +180,8 @@ def test_a_bad_scene_is_refused_and_nothing_is_written(capsys, tmp_path, case):
 @pytest.mark.parametrize("args,words", [
     (["--dt", "0"], ["dt", "s"]),
     (["--dt", "nan"], ["dt"]),
+    (["--dt", "x"], ["--dt 'x'", "valid range (0, 0.01] s"]),  # the range the scene checks
+    (["--stop", "x"], ["--stop 'x'", "valid range (0, 600] s"]),
     (["--stop", "-1"], ["stop"]),
     (["--print-period", "0.0007"], ["print_period"]),
     (["--gif", "x.gif", "--gif-size", "10x10000000"], ["gif_width = 10 px", "[160, 4096]"]),
