@@ -109,9 +109,11 @@ def ft_lb_from_in_lb(energy_in_lb):
     return energy_in_lb / IN_PER_FT
 
 
+N_PER_LB = 4.4482216152605
+"""Force conversion [N/lbf]: the pound-force, exact by definition (0.45359237 kg x g_n)."""
 FORCE_IN_LB = {"lb": 1.0, "kip": 1000.0, "N": 0.22480894387, "kN": 224.80894387}
 """Forces [lb] per unit of each force unit a frame may be given in."""
-LENGTH_IN_IN = {"in": 1.0, "ft": 12.0, "mm": 1 / 25.4, "m": 1 / 0.0254}
+LENGTH_IN_IN = {"in": 1.0, "ft": IN_PER_FT, "mm": 1 / 25.4, "m": 1 / M_PER_IN}
 """Lengths [in] per unit of each length unit a frame may be given in."""
 
 
@@ -124,8 +126,6 @@ def force_length_scales(units: str) -> tuple[float, float]:
     return FORCE_IN_LB[force], LENGTH_IN_IN[length]
 
 
-N_PER_LB = 4.4482216152605
-"""Force conversion [N/lbf]: the pound-force, exact by definition (0.45359237 kg x g_n)."""
 KG_PER_MASS_UNIT = N_PER_LB / M_PER_IN
 """Mass conversion [kg per lb-s^2/in], 175.1268...: the model's mass unit in kilograms."""
 KG_M2_PER_INERTIA_UNIT = N_PER_LB * M_PER_IN

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from reference.side_impact import APPENDIX_A, DeckBatch, simulate
 from reference.side_impact.printout import report_text
+from sandbox.cli.common import ENGINE_METHODS
 from sandbox.engine import EngineOptions
 from sandbox.io import check_outputs, csv_text, json_text, load_side_input, write_atomic
 from sandbox.io.scripts import run_named
@@ -48,7 +49,7 @@ def run_scenario(name: str, out: Path) -> None:
         result = simulate(deck, record="steps")
     else:
         options = {k: v for k, v in engine.items() if k != "scheme"}
-        method = {"report": "pymunk-report", "pymunk": "pymunk"}[engine.get("scheme", "report")]
+        method = ENGINE_METHODS[engine.get("scheme", "report")]
         result = simulate(deck, method=method, options=EngineOptions(**options), record="steps")
     write_atomic(paths["txt"], report_text(result))
     write_atomic(paths["csv"], csv_text(result))

@@ -257,7 +257,7 @@ def _tests_springs():
 @table("fig-ii-8")
 def _fig_ii_8():
     from reference.springs import simulate
-    from tests.helpers import read_tsv
+    from tests.helpers import decimals, read_tsv
     tp = _tests_springs()
     r = simulate(tp.deck("problem1"), t_stop=0.07)
     rigid = r.rigid_body_velocity[0]
@@ -277,7 +277,7 @@ def _fig_ii_8():
             fix = damaged.get((row["time_s"], column))
             reading = fix["reading"] if fix else printed
             checked += 1
-            within += abs(values[k] - float(reading)) <= 10.0 ** -(0 if "." not in reading else len(reading.split(".")[1]))
+            within += abs(values[k] - float(reading)) <= 10.0 ** -decimals(reading)
             cells.append(f"{printed} (reads {reading}) / {mine}" if fix else f"{printed} / {mine}")
         rows.append(cells)
     return list_table(("time [s]", "spring 1 force [kg]", "X-REL [m]", "X-ABS, c.m. frame [m]", "VEL [m/s]"), rows,
@@ -392,10 +392,10 @@ def _table_i_1():
     frame = load_frame(ROOT / "scenarios" / "frames" / "bumper.toml")
     lb, inch = units.force_length_scales(frame.units)
     for row, angle in zip(read_tsv("table_i_1.tsv"), (0.0, 15.0)):
-        k = float(row["stiffness_kip_per_ft"]) * 1000 / 12
+        k = float(row["stiffness_kip_per_ft"]) * 1000 / units.IN_PER_FT
         rise = math.pi / 2 * math.sqrt(units.mass_from_weight(3600.0) / k)
         result = analyse(frame.rotated(angle))
-        ours_k = result.initial_stiffness * lb / inch * 12 / 1000
+        ours_k = result.initial_stiffness * lb / inch * units.IN_PER_FT / 1000
         first = result.first_hinge_load_factor * result.load_scale * lb / 1000
         collapse = result.collapse_load_factor * result.load_scale * lb / 1000
         rows.append((row["condition"], row["rise_time_s"], f"{rise:.4f}", f"{row['stiffness_kip_per_ft']} / {ours_k:.0f}",

@@ -77,6 +77,12 @@ def shown(value: object, width: int = 24) -> str:
     return text if len(text) <= width else f"{text[:width - 4]}...{text[-1]} ({len(text)} characters)"
 
 
+def spelled_nonfinite(text: str) -> bool:
+    """Whether `text` spells inf, infinity or nan (signed, any case): a number that is non-finite
+    as written, not one too large for a float (1e999)."""
+    return text.strip().lstrip("+-").lower() in ("inf", "infinity", "nan")
+
+
 def to_number(value: object, field: Field) -> float:
     """`value` as a float for `field`: a number, or a numeric string (from --set); bools are
     refused, and so is a number too large for a float (a 5000-digit string or integer),
@@ -89,9 +95,8 @@ def to_number(value: object, field: Field) -> float:
         except OverflowError:
             number = math.inf
         if number is not None:
-            spelled_infinite = isinstance(value, str) and value.strip().lstrip("+-").lower() in (
-                "inf", "infinity", "nan")
-            if math.isfinite(number) or spelled_infinite or isinstance(value, float):
+            if math.isfinite(number) or (isinstance(value, str) and spelled_nonfinite(value)) \
+                    or isinstance(value, float):
                 return number
             raise InputError(f"{field.label()} = {shown(value)} is too large for a number; valid range "
                              f"{field.range_text()}")

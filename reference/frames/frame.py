@@ -241,7 +241,6 @@ def validate(frame: Frame) -> None:
     if len(set(mids)) != len(mids):
         raise DeckError(f"member ids {mids} repeat one")
     where = {n.id: (n.x, n.y) for n in frame.nodes}
-    joined = set()
     for m in frame.members:
         for end in (m.i, m.j):
             if end not in where:
@@ -249,7 +248,6 @@ def validate(frame: Frame) -> None:
         (xi, yi), (xj, yj) = where[m.i], where[m.j]
         if math.hypot(xj - xi, yj - yi) == 0:
             raise DeckError(f"member {m.id}: zero length (nodes {m.i} and {m.j} coincide)")
-        joined.add(frozenset((m.i, m.j)))
         for name in ("E", "A", "I", "Mp"):
             _in_range(getattr(m, name), f"member {m.id}: {name}", unit(name), positive=True)
     span, stiffest, softest = _stiffness_span(frame, where)

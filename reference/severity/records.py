@@ -46,6 +46,13 @@ class MovingAverage(NamedTuple):
     """Mean of the interpolated record over each window [the record's unit]."""
 
 
+def into_frame(x, y, angle):
+    """Ground components (x, y) into the frame turned by `angle` [rad]: a vehicle's
+    (forward, lateral) from its heading, e.g. of a velocity or an acceleration."""
+    c, s = np.cos(angle), np.sin(angle)
+    return x * c + y * s, y * c - x * s
+
+
 def columns(t, **named) -> tuple[np.ndarray, ...]:
     """`t` and each named column as float arrays, every column of the shape of `t`."""
     t = np.asarray(t, dtype=np.float64)

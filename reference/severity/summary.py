@@ -125,7 +125,8 @@ def _components(x: float, y: float, to: Callable[[float], float]) -> dict:
     return {"longitudinal": float(to(x)), "lateral": float(to(y)), "magnitude": float(to(math.hypot(x, y)))}
 
 
-def _filtered(t: np.ndarray, a: np.ndarray, cfc: int | None) -> np.ndarray:
+def cfc_filtered(t: np.ndarray, a: np.ndarray, cfc: int | None) -> np.ndarray:
+    """Record `a` on the uniform times `t` through the CFC `cfc` filter; as it is where None."""
     if cfc is None:
         return a
     return cfc_filter(a, float(t[1] - t[0]), cfc)
@@ -146,8 +147,8 @@ def vehicle_severity(v: VehicleRecord, cfc: int | None = None, flail: str = "sta
         out.data["flail_space"] = "standard"
         out.data["flail_space_note"] = f"{v.name} carries no occupant: its flail space is the standard one"
     distances = v.compartment if out.data["flail_space"] == "compartment" else (FLAIL_FORWARD, FLAIL_LATERAL)
-    cx, cy = (_filtered(v.t, f / v.mass, cfc) for f in (v.collision_fx, v.collision_fy))
-    ax, ay = (_filtered(v.t, a, cfc) for a in (v.ax, v.ay))
+    cx, cy = (cfc_filtered(v.t, f / v.mass, cfc) for f in (v.collision_fx, v.collision_fy))
+    ax, ay = (cfc_filtered(v.t, a, cfc) for a in (v.ax, v.ay))
 
     @functools.cache
     def dv():
@@ -206,7 +207,7 @@ def vehicle_severity(v: VehicleRecord, cfc: int | None = None, flail: str = "sta
 def occupant_severity(o: OccupantRecord, cfc: int | None = None) -> dict:
     """The severity of one occupant (`severity`'s ``occupants`` entry)."""
     out = _Out()
-    resultant = np.hypot(_filtered(o.t, o.ax, cfc), _filtered(o.t, o.ay, cfc))
+    resultant = np.hypot(cfc_filtered(o.t, o.ax, cfc), cfc_filtered(o.t, o.ay, cfc))
     peak = int(np.argmax(resultant))
     out.data["peak_resultant_g"] = float(units.g_from_in_s2(resultant[peak]))
     out.data["peak_resultant_time_s"] = float(o.t[peak])

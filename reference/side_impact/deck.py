@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from reference.core import DeckError, num, parse_toml, shown, to_number
+from reference.core import DeckError, num, parse_toml, shown, spelled_nonfinite, to_number
 from reference.side_impact.fields import (
     APPENDIX_A_VALUES,
     FIELDS,
@@ -183,7 +183,7 @@ class Deck:
                     f"{source} line {lineno} ({what}) = {shown(item)} is not one number; "
                     "a CTDVF1 file holds one number per line"
                 ) from None
-            if not math.isfinite(numbers[-1]) and item.lstrip("+-").lower() not in ("inf", "infinity", "nan"):
+            if not math.isfinite(numbers[-1]) and not spelled_nonfinite(item):
                 raise DeckError(f"{source} line {lineno} ({what}) = {shown(item)} is too large for a number")
         if len(numbers) - N_FIELDS not in ID_LENGTHS:
             raise DeckError(

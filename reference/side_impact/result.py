@@ -87,8 +87,6 @@ SUMMARY: tuple[SummaryItem, ...] = (
 is the first local maximum of |lateral acceleration| on the print grid (the figure Table
 III-3 quotes); collision_time is the first D event, separation_time the first S (NaN if
 none)."""
-SUMMARY_FIELDS: dict[str, str] = {item.name: item.unit for item in SUMMARY}
-"""The summary's names in the model's units, with their units."""
 SUMMARY_KEYS = tuple(item.key for item in SUMMARY)
 """The scalar keys of the side-impact JSON summary, in order (sweeps write them too)."""
 EVENT_TIMES = {"collision_time": events.D, "separation_time": events.S}
@@ -117,7 +115,7 @@ class SideImpactResult(RunResult):
         Scenario i's events (time [s], code) are at
         ``event_offsets[i]:event_offsets[i + 1]``, in time order.
     summary : dict of ndarray (N,)
-        `SUMMARY_FIELDS`, in the model's units.
+        By each `SUMMARY` item's name, in the model's units.
     status : ndarray of int, shape (N,)
         0: reached the stop time; -1: the state became non-finite.
     fields : tuple of str

@@ -29,12 +29,8 @@ import numpy as np
 
 from reference import units
 from reference.severity.pulse import crush_energy
+from reference.severity.records import into_frame
 from reference.severity.summary import EnergyRecord, OccupantRecord, VehicleRecord
-
-
-def _turned(ax, ay, yaw):
-    c, s = np.cos(yaw), np.sin(yaw)
-    return ax * c + ay * s, ay * c - ax * s
 
 
 def records(result, i: int = 0):
@@ -55,15 +51,15 @@ def records(result, i: int = 0):
     force = np.abs(h["crush_force"]) + np.abs(h["side_force"])
     pushed = np.flatnonzero(force > 1e-9 * force.max(initial=0.0))
     window = (float(t[touched[0]]), float(t[pushed[-1]])) if len(touched) and len(pushed) else None
-    ax1, ay1 = _turned(h["ax_1"], h["ay_1"], yaw1)
-    ax2, ay2 = _turned(h["ax_2"], h["ay_2"], yaw2)
+    ax1, ay1 = into_frame(h["ax_1"], h["ay_1"], yaw1)
+    ax2, ay2 = into_frame(h["ax_2"], h["ay_2"], yaw2)
     struck = VehicleRecord("struck", m1, t, ax1, ay1, h["w_1"], m1 * ax1, m1 * ay1 - tires, window,
-                           ((h["crush_force"], h["pen_1"]),), *_turned(h["vx_1"], h["vy_1"], yaw1),
+                           ((h["crush_force"], h["pen_1"]),), *into_frame(h["vx_1"], h["vy_1"], yaw1),
                            (deck.compartment_front, min(deck.compartment_left, deck.compartment_right)))
     striking = VehicleRecord("striking", m2, t, ax2, ay2, h["w_2"], m2 * ax2, m2 * ay2, window,
-                             ((h["crush_force"], h["pen_2"]),), *_turned(h["vx_2"], h["vy_2"], yaw2))
-    ox, oy = _turned(h["ax_3"], h["ay_3"], yaw1)
-    occupant = OccupantRecord("occupant", t, ox, oy, 0, *_turned(h["vx_3"], h["vy_3"], yaw1))
+                             ((h["crush_force"], h["pen_2"]),), *into_frame(h["vx_2"], h["vy_2"], yaw2))
+    ox, oy = into_frame(h["ax_3"], h["ay_3"], yaw1)
+    occupant = OccupantRecord("occupant", t, ox, oy, 0, *into_frame(h["vx_3"], h["vy_3"], yaw1))
     kinetic = 0.5 * (m1 * (h["vx_1"] ** 2 + h["vy_1"] ** 2) + m2 * (h["vx_2"] ** 2 + h["vy_2"] ** 2)
                      + m3 * (h["vx_3"] ** 2 + h["vy_3"] ** 2) + i1 * h["w_1"] ** 2 + i2 * h["w_2"] ** 2)
     c, s = np.cos(yaw1), np.sin(yaw1)

@@ -12,7 +12,9 @@ Ctrl-C stops a run with one line and exit status 130, leaving nothing behind.
 from __future__ import annotations
 
 import argparse
+import functools
 import math
+import sys
 from collections.abc import Callable, Iterable, Sequence
 
 from reference.core import num, shown
@@ -172,6 +174,15 @@ def deck_changes(args, timing: Sequence[tuple[str, str]] = ()) -> dict[str, str]
         given[name] = spelled
         changes[name] = value.strip()
     return changes
+
+
+def warner(command: str) -> Callable[[str], None]:
+    """A function printing one warning line of `command` on standard error."""
+    return functools.partial(_warn, command)
+
+
+def _warn(command: str, message: str) -> None:
+    sys.stderr.write(f"crash-sandbox {command}: warning: {message}\n")
 
 
 def check_steps(steps: int, *, dt: float, stop: float, names: tuple[str, str], unit: str = "s",

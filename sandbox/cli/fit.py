@@ -96,7 +96,6 @@ def run(args) -> int:
             raise InputError("fit springs needs a DECK (TOML or RMN12 DATA statements)")
         if args.set:
             raise InputError("--set changes a side-impact deck; edit the spring deck instead")
-        args.dt = args.stop = args.print_every = None
         deck = load(args)
         check_steps(spring_steps(deck), dt=deck.dt, stop=deck.t_stop, names=("dt", "t_stop"),
                     unit="(deck units)")

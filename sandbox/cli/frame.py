@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 
 from sandbox.cli.common import (
@@ -66,11 +67,14 @@ def run(args) -> int:
 
     if printout_wanted(args, targets.values()):
         sys.stdout.write(summary_text(result))
+
+    @functools.cache  # the HTML report embeds the same picture
     def png():
         from sandbox.render.frames import frame_png
 
         return frame_png(result)
 
+    @functools.cache
     def gif_file():
         from sandbox.render.frames import frame_gif
 

@@ -58,7 +58,8 @@ def load(args):
     """(the deck or scene, its name, the side impact's simulate keywords) of the command line."""
     from sandbox.io.load import is_scene, load_scene, load_side_input
 
-    if args.write is not None and (args.input is None or not is_scene(args.input)):
+    scene = args.input is not None and is_scene(args.input)
+    if args.write is not None and not scene:
         raise InputError(f"--write {args.write}: only a scene is edited and written; "
                          f"{args.input or 'Appendix A'} is a side-impact deck")
     if args.input is None:
@@ -66,7 +67,7 @@ def load(args):
 
         return APPENDIX_A, "appendix_a", {}
     name = Path(args.input).stem
-    if is_scene(args.input):
+    if scene:
         return load_scene(args.input), name, None
     from sandbox.cli.side import ENGINE_OPTIONS, method_and_options
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 
 from sandbox.cli.common import (
@@ -16,6 +17,7 @@ from sandbox.cli.common import (
     gif_settings,
     number,
     printout_wanted,
+    warner,
     with_severity,
     write_mme,
 )
@@ -65,8 +67,7 @@ def load(args):
     return scene.with_run(**run) if run else scene
 
 
-def warn(message: str) -> None:
-    sys.stderr.write(f"crash-sandbox sandbox: warning: {message}\n")
+warn = warner("sandbox")
 
 
 def run(args) -> int:
@@ -91,11 +92,13 @@ def run(args) -> int:
     if printout_wanted(args, targets.values()):
         sys.stdout.write(summary_text(result) + severity_text(result.severity(0)))
 
+    @functools.cache  # the HTML report embeds the same picture
     def png():
         from sandbox.render.scene import scene_png
 
         return scene_png(result)
 
+    @functools.cache
     def gif_file():
         from sandbox.render.scene import gif_bytes
 

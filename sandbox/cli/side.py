@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 
 from reference.side_impact import APPENDIX_A, MODES
@@ -22,6 +23,7 @@ from sandbox.cli.common import (
     deck_changes,
     gif_settings,
     printout_wanted,
+    warner,
     with_severity,
     write_mme,
 )
@@ -105,8 +107,7 @@ def method_and_options(args, table: dict | None):
     return method, EngineOptions(**{**(table or {}), **given})
 
 
-def warn(message: str) -> None:
-    sys.stderr.write(f"crash-sandbox side: warning: {message}\n")
+warn = warner("side")
 
 
 def load(args):
@@ -143,11 +144,13 @@ def run(args) -> int:
         sys.stdout.write(report_text(result) + severity_text(result.severity(0)["severity"]))
     name = args.deck or "Appendix A"
 
+    @functools.cache  # the HTML report embeds the same picture
     def png():
         from sandbox.render.plots import side_impact_png
 
         return side_impact_png([("", result, 0)], title=f"{name}  ({result.mode}, {result.method})")
 
+    @functools.cache
     def gif_file():
         from sandbox.render.gif import gif_bytes
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 import warnings
 
@@ -16,6 +17,7 @@ from sandbox.cli.common import (
     chosen_method,
     gif_settings,
     printout_wanted,
+    warner,
 )
 from sandbox.io.safety import InputError, write_outputs
 
@@ -68,8 +70,7 @@ def _control(args) -> dict:
     return out
 
 
-def warn(message: str) -> None:
-    sys.stderr.write(f"crash-sandbox springs: warning: {message}\n")
+warn = warner("springs")
 
 
 def load(args):
@@ -116,11 +117,13 @@ def run(args) -> int:
         sys.stdout.write(report_text(rows))
     title = deck.title or args.deck
 
+    @functools.cache  # the HTML report embeds the same picture
     def png():
         from sandbox.render.springs import springs_png
 
         return springs_png(result, title=title)
 
+    @functools.cache
     def gif_file():
         from sandbox.render.springs import gif_bytes
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import os
 import sys
@@ -85,29 +86,30 @@ def run(args) -> int:
         if show:
             sys.stdout.write("prototype inferred from Table III-3 (relative residuals):\n" + fit.report() + "\n")
     table = table_iii_3.study(args.mode, prototype)
+    draw = functools.cache(lambda what: figure(what, args.mode, prototype))  # for the files and the HTML
     if show:
         sys.stdout.write(table.text())
     jobs = [(targets[k], make) for k, make in (
         ("csv", table.csv),
         ("json", lambda: json.dumps({FORMAT_TAG: "table iii-3 study", **table.as_dict()}, indent=2,
                                     allow_nan=False) + "\n"),
-        ("html", lambda: study_html(table, args.mode, prototype))) if k in targets]
+        ("html", lambda: study_html(table, args.mode, draw))) if k in targets]
     if to_make is not None:
         to_make.mkdir()
         figure_targets = check_outputs(figures)
-    jobs += [(target, lambda what=what: figure(what, args.mode, prototype))
-             for (what, _), target in zip(files, figure_targets)]
+    jobs += [(target, functools.partial(draw, what)) for (what, _), target in zip(files, figure_targets)]
     write_outputs(jobs)
     return EXIT_OK
 
 
-def study_html(table, mode: str, prototype: dict) -> str:
-    """The study's page: its table against the report's and every figure."""
+def study_html(table, mode: str, draw) -> str:
+    """The study's page: its table against the report's and every figure (`draw(what)`: its
+    PNG bytes)."""
     from sandbox.render.report import study_report
     from sandbox.study import table_iii_3
 
     files = figure_files(".", table_iii_3.CASE_FIGURES)
-    return study_report(table, text=table.text(), figures=[(path.stem, figure(what, mode, prototype))
+    return study_report(table, text=table.text(), figures=[(path.stem, draw(what))
                                                             for what, path in files], mode=mode)
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 import time
 
@@ -16,6 +17,7 @@ from sandbox.cli.common import (
     checked,
     deck_changes,
     printout_wanted,
+    warner,
 )
 from sandbox.io.safety import InputError, write_outputs
 
@@ -134,12 +136,12 @@ def run(args) -> int:
     seconds = time.perf_counter() - start
     if result.invalid:
         first = next(iter(result.invalid.items()))
-        sys.stderr.write(f"crash-sandbox sweep: warning: {len(result.invalid)} of {len(result)} runs are "
-                         f"invalid (run {first[0]}: {first[1]})\n")
+        warner("sweep")(f"{len(result.invalid)} of {len(result)} runs are invalid (run {first[0]}: {first[1]})")
     if printout_wanted(args, targets.values()):
         sys.stdout.write(sweep.summary_text(result, seconds))
     title = args.deck or "Appendix A"
 
+    @functools.cache  # the HTML report embeds the same picture
     def png():
         from sandbox.render.study import sweep_png
 

@@ -284,14 +284,13 @@ def run_engine(batch: DeckBatch, *, mode: str, record: str, options: EngineOptio
     option and is not used here."""
     options = options or EngineOptions()
     values = batch.as_array()
-    parts = [_run_one(values[:, i:i + 1], batch.identification, mode, options, SCHEMES[method], record,
-                      method) for i in range(values.shape[1])]
+    parts = [_run_one(values[:, i:i + 1], batch.identification, mode, options, record, method)
+             for i in range(values.shape[1])]
     return parts[0] if len(parts) == 1 else SideImpactResult.concatenate(parts)
 
 
-def _run_one(values, identification, mode, options: EngineOptions, scheme: str, record: str,
-             method: str) -> SideImpactResult:
-    engine = SideImpactSpace(values, mode, options, scheme)
+def _run_one(values, identification, mode, options: EngineOptions, record: str, method: str) -> SideImpactResult:
+    engine = SideImpactSpace(values, mode, options, SCHEMES[method])
     n_steps, n_print = step_counts(values)
     contact = options.walls == "contact"
     monitor = Monitor(values[INDEX["calc_period"]], n_steps, n_print, record, oc_once=not contact,

@@ -171,12 +171,12 @@ def run_engine(batch: SpringBatch, *, record: str, options: EngineOptions | None
     if options is not None and not options.is_default:
         raise InputError("the engine's wall options are for a side impact's occupant; a spring network "
                          "takes the defaults")
-    parts = [_run_one(batch.subset(slice(i, i + 1)), SCHEMES[method], record, method) for i in range(batch.n)]
+    parts = [_run_one(batch.subset(slice(i, i + 1)), record, method) for i in range(batch.n)]
     return parts[0] if len(parts) == 1 else SpringResult.concatenate(parts)
 
 
-def _run_one(batch: SpringBatch, scheme: str, record: str, method: str) -> SpringResult:
-    engine = SpringSpace(batch, scheme)
+def _run_one(batch: SpringBatch, record: str, method: str) -> SpringResult:
+    engine = SpringSpace(batch, SCHEMES[method])
     steps = step_counts(batch.deck)
     monitor = SpringMonitor(engine.batch, record, engine.rigid, steps)
     x, v = engine.state()

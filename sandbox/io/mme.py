@@ -31,7 +31,7 @@ import numpy as np
 
 from reference import units
 from reference.core import InputError
-from reference.severity.filters import cfc_filter
+from reference.severity.summary import cfc_filtered
 from sandbox.io.safety import check_writable_folder
 
 FILTER_CLASS = {None: "0", 1000: "A", 600: "B", 180: "C", 60: "D"}
@@ -58,13 +58,10 @@ def data_set(vehicles, occupants, *, test: str = "CRASHSANDBOX", title: str = ""
     accel, speed = units.M_PER_IN, units.m_s_from_in_s(1.0)
     channels = []
 
-    def filtered(t, a):
-        return cfc_filter(a, float(t[1] - t[0]), cfc) if cfc else a
-
     for k, v in enumerate(vehicles, start=1):
         for axis, a, w in (("X", v.ax, v.vx), ("Y", v.ay, v.vy)):
             channels.append((f"{k}0VEHC000000AC{axis}{f}", f"{v.name} CG acceleration {axis}", "m/(s*s)", v.t,
-                             filtered(v.t, a) * accel))
+                             cfc_filtered(v.t, a, cfc) * accel))
             channels.append((f"{k}0VEHC000000VE{axis}0", f"{v.name} CG velocity {axis}", "m/s", v.t, w * speed))
     seats: dict[int, int] = {}
     for o in occupants:
@@ -72,7 +69,7 @@ def data_set(vehicles, occupants, *, test: str = "CRASHSANDBOX", title: str = ""
         where = f"{o.vehicle + 1}{seats[o.vehicle]}CHST000000"
         for axis, a, w in (("X", o.ax, o.vx), ("Y", o.ay, o.vy)):
             channels.append((f"{where}AC{axis}{f}", f"{o.name} acceleration {axis}", "m/(s*s)", o.t,
-                             filtered(o.t, a) * accel))
+                             cfc_filtered(o.t, a, cfc) * accel))
             channels.append((f"{where}VE{axis}0", f"{o.name} velocity {axis}", "m/s", o.t, w * speed))
     mme = [("Data format edition number", "1.6"), ("Laboratory name", "crash-sandbox"),
            ("Customer name", "NOVALUE"), ("Title", title or "crash-sandbox run"), ("Test number", test),

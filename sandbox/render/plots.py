@@ -16,7 +16,6 @@ from collections.abc import Sequence
 import numpy as np
 
 from reference import units
-from reference.side_impact import events
 from reference.side_impact.result import SideImpactResult
 from sandbox.render.figure import figure, png_bytes
 
@@ -25,9 +24,7 @@ def curves(result: SideImpactResult, i: int) -> dict[str, np.ndarray]:
     """Scenario i's plotted quantities at every recorded step and print line: t [s],
     decelerations [g] (occupant, struck, striking), penetrations pen_1, pen_2 [in] and the
     occupant's lateral displacement in the struck car [in]."""
-    codes = result.codes(i)
-    keep = (codes == events.STEP) | (codes == events.REGULAR)
-    c = {name: result.column(name, i)[keep] for name in result.fields}
+    c = result.histories(i)
     cos1, sin1 = np.cos(c["yaw_1"]), np.sin(c["yaw_1"])
     heading2 = np.stack([np.sin(c["yaw_2"]), -np.cos(c["yaw_2"])])
     out = {

@@ -21,7 +21,7 @@ import numpy as np
 from reference.springs.exact import linear_response
 from reference.springs.runner import SpringResult
 from sandbox.render.figure import figure, png_bytes
-from sandbox.render.gif import encode, pygame  # gif sets up headless SDL first
+from sandbox.render.gif import encode, frame_times, palette_surface, pygame  # gif sets up headless SDL first
 from sandbox.render.settings import GifSettings
 
 PALETTE: dict[str, tuple[int, int, int]] = {
@@ -112,9 +112,8 @@ def frames(result: SpringResult, i: int = 0, settings: GifSettings | None = None
     title = result.deck(i).title or "spring network"
     pygame.font.init()
     font = pygame.font.Font(None, max(14, settings.height // 28))
-    surface = pygame.Surface((settings.width, settings.height), depth=8)
-    surface.set_palette(list(PALETTE.values()))
-    times = np.arange(int(np.floor(result.t[-1] * settings.fps + 1e-9)) + 1) / settings.fps
+    surface = palette_surface(settings, PALETTE)
+    times = frame_times(result.t[-1], settings)
     rows = np.clip(np.searchsorted(result.t, times + 1e-12, side="right") - 1, 0, len(result.t) - 1)
     out = np.empty((len(times), settings.height, settings.width), dtype=np.uint8)
     half_w, half_h = layout.block[0] / 2, layout.block[1] / 2

@@ -32,6 +32,7 @@ from scipy.optimize import differential_evolution, least_squares
 
 from reference.side_impact import DeckBatch, simulate
 from reference.core import DeckError, Field, num
+from reference.core.result import json_number
 from reference.side_impact.deck import Deck, resolve_key
 from reference.side_impact.fields import FIELDS, INDEX
 from reference.side_impact.printout import TABLE_COLUMNS, table_columns
@@ -161,9 +162,10 @@ class FitResult:
         return {
             "parameters": {n: {"value": float(v), "start": float(s), **error(e)}
                            for n, v, s, e in zip(self.names, self.values, self.start, self.std_error)},
-            "targets": [{"key": k, "target": float(t), "computed": _json(c), "relative_residual": _json(r)}
+            "targets": [{"key": k, "target": float(t), "computed": json_number(c),
+                         "relative_residual": json_number(r)}
                         for k, t, c, r in zip(self.labels, self.targets, self.computed, self.residuals)],
-            "sensitivity": {n: dict(zip(self.labels, map(_json, self.sensitivity[:, j])))
+            "sensitivity": {n: dict(zip(self.labels, map(json_number, self.sensitivity[:, j])))
                             for j, n in enumerate(self.names)},
             "cost": self.cost, "evaluations": self.evaluations, "success": self.success,
             "message": self.message,
@@ -178,12 +180,6 @@ class FitResult:
             lines.append(f"{k:>36} {t:>12.5g} {c:>12.5g} {r:>+9.2%}")
         lines.append(f"\n{self.message} ({self.evaluations} evaluations)")
         return "\n".join(lines) + "\n"
-
-
-def _json(x) -> float | None:
-    """A number for JSON: None where it is undefined (NaN) or infinite."""
-    x = float(x)
-    return x if math.isfinite(x) else None
 
 
 def calibrate(evaluate: Callable[[np.ndarray], np.ndarray], parameters: Sequence[Parameter],

@@ -411,13 +411,12 @@ def summary_text(result: SweepResult, seconds: float) -> str:
     """How many runs, how fast, and the range of each output over the valid runs."""
     ok = len(result) - len(result.invalid)
     rate = f", {ok / seconds:.4g} runs/s" if seconds > 0 and ok else ""
+    width = max(36, *(len(key) for key in result.outputs))
     lines = [f"{len(result)} runs ({ok} ok, {len(result.invalid)} invalid) in {seconds:.3g} s{rate}",
              f"varied: {', '.join(result.inputs)}", "",
-             f"{'output':>36} {'min':>12} {'mean':>12} {'max':>12} {'undefined':>9}"]
+             f"{'output':>{width}} {'min':>12} {'mean':>12} {'max':>12} {'undefined':>9}"]
     valid = np.ones(len(result), dtype=bool)
     valid[list(result.invalid)] = False
-    width = max(36, *(len(key) for key in result.outputs))
-    lines[-1] = f"{'output':>{width}} {'min':>12} {'mean':>12} {'max':>12} {'undefined':>9}"
     for key in result.outputs:
         v = result.outputs[key][valid]
         finite = v[np.isfinite(v)]

@@ -4,13 +4,15 @@ Pymunk says which shapes touch; this module measures their overlap in
 ground coordinates [in]:
 
 - `clip` (Sutherland-Hodgman) of two convex polygons (vehicle boxes, a pole
-  as `circle_polygon`), `clip_half_plane` for a wall;
+  as `circle_polygon`, a wall as a thick rectangle behind its face);
 - `area_centroid` of the overlap;
-- `chord`, `chord_half_plane`: the part of one face segment of the struck
-  body inside the other body -- the overlap's edge on that face line;
+- `chord`: the part of one face segment of the struck body inside the other
+  body -- the overlap's edge on that face line;
 - `struck_face_pair`, `struck_face_wall`, `struck_face_pole`: at first
   contact, which body and face is struck;
-- `contact`: the crush, area over chord on the struck face.
+- `clip_half_plane`, `chord_half_plane` and `contact` (the crush, area over
+  chord): the same against an endless wall, in closed form -- what the tests
+  check the thick-rectangle wall against.
 
 The crush and the lines of action (the open sandbox's definition):
 crush = overlap area / chord length on the struck face; the crush force acts
@@ -84,13 +86,15 @@ class Contact(NamedTuple):
     reaches the struck face: the runner decides)."""
 
 
-def box(half_length: float, half_width: float) -> list[Point]:
-    """A vehicle box in its own frame [in], counter-clockwise from the front left corner.
+def box(front: float, half_width: float, rear: float | None = None) -> list[Point]:
+    """A vehicle box in its own frame [in], counter-clockwise from the front left corner:
+    `front` ahead of the origin, `rear` behind it (default: `front`), `half_width` to
+    either side.
 
     Faces: 0 front (+x), 1 right (+y), 2 rear, 3 left (-y) (`FACE_FRONT` ...).
     """
-    return [(half_length, -half_width), (half_length, half_width), (-half_length, half_width),
-            (-half_length, -half_width)]
+    rear = front if rear is None else rear
+    return [(front, -half_width), (front, half_width), (-rear, half_width), (-rear, -half_width)]
 
 
 def to_ground(local: list[Point], position: Point, angle: float) -> list[Point]:
@@ -360,10 +364,15 @@ def struck_face_pair(polygon_0: list[Point], polygon_1: list[Point], angle_0: fl
     return Struck(body, face, _local(outward_normals(polygon)[face], angle_1 if body else angle_0))
 
 
-def _most_opposed(polygon: list[Point], angle: float, direction: Point) -> Struck:
+def most_opposed_face(polygon: list[Point], direction: Point) -> int:
+    """The face of `polygon` whose outward normal is most opposed to `direction`."""
     normals = outward_normals(polygon)
-    face = min(range(len(normals)), key=lambda i: normals[i][0] * direction[0] + normals[i][1] * direction[1])
-    return Struck(0, face, _local(normals[face], angle))
+    return min(range(len(normals)), key=lambda i: normals[i][0] * direction[0] + normals[i][1] * direction[1])
+
+
+def _most_opposed(polygon: list[Point], angle: float, direction: Point) -> Struck:
+    face = most_opposed_face(polygon, direction)
+    return Struck(0, face, _local(outward_normals(polygon)[face], angle))
 
 
 def struck_face_wall(polygon: list[Point], angle: float, wall_normal: Point) -> Struck:

@@ -19,6 +19,7 @@ import numpy as np
 
 from reference import units
 from reference.core.result import STATUS_MESSAGES, RunResult
+from reference.severity.records import into_frame
 from reference.severity.summary import (
     EnergyRecord,
     OccupantRecord,
@@ -28,7 +29,6 @@ from reference.severity.summary import (
 from sandbox.world.scene import FACES, Scene
 from sandbox.world.space import REST_SPEED, REST_YAW_RATE
 
-EVENT_ORDER = ("contact", "max crush", "separation", "OC", "rest")
 PUSHED = 1e-9
 """A contact pushes while its force exceeds this fraction of its peak (rounding leaves forces
 of 1e-33 lb behind)."""
@@ -83,12 +83,6 @@ def _compartment(scene: Scene, vehicle: str) -> tuple[float, float] | None:
     return front, min(left, right)
 
 
-def _rotate(x, y, angle):
-    """Ground components (x, y) into the frame turned by `angle`."""
-    c, s = np.cos(angle), np.sin(angle)
-    return x * c + y * s, -x * s + y * c
-
-
 @dataclass(frozen=True)
 class SandboxResult(RunResult):
     """The outcome of N sandbox scenes (`SceneRun` each)."""
@@ -137,12 +131,12 @@ class SandboxResult(RunResult):
         """A vehicle's velocity ("v"), acceleration ("a") or collision force ("collision_f")
         in its own frame, at every step."""
         r = self.runs[i].record
-        return _rotate(r[f"{vehicle}.{what}x"], r[f"{vehicle}.{what}y"], r[f"{vehicle}.heading"])
+        return into_frame(r[f"{vehicle}.{what}x"], r[f"{vehicle}.{what}y"], r[f"{vehicle}.heading"])
 
     def occupant_in_vehicle_frame(self, i: int, occupant) -> tuple[np.ndarray, np.ndarray]:
         """An occupant's acceleration in its vehicle's frame, at every step."""
         r = self.runs[i].record
-        return _rotate(r[f"{occupant.name}.ax"], r[f"{occupant.name}.ay"], r[f"{occupant.vehicle}.heading"])
+        return into_frame(r[f"{occupant.name}.ax"], r[f"{occupant.name}.ay"], r[f"{occupant.vehicle}.heading"])
 
     def severity_records(self, i: int = 0):
         """(vehicles, occupants, energy) of scene i for `reference.severity.summary`, at
@@ -170,7 +164,7 @@ class SandboxResult(RunResult):
                                           _compartment(run.scene, v.name)))
         names = [v.name for v in run.scene.vehicles]
         occupants = [OccupantRecord(o.name, t, *self.occupant_in_vehicle_frame(i, o), names.index(o.vehicle),
-                                    *_rotate(r[f"{o.name}.vx"], r[f"{o.name}.vy"], r[f"{o.vehicle}.heading"]))
+                                    *into_frame(r[f"{o.name}.vx"], r[f"{o.name}.vy"], r[f"{o.vehicle}.heading"]))
                      for o in run.scene.occupants]
         energy = EnergyRecord(float(r["kinetic_energy"][0]), float(r["kinetic_energy"][-1]),
                               *(float(r[f"work.{law}"][-1]) for law in ("crush", "tangential", "tires", "restraint")))
@@ -254,10 +248,9 @@ class SandboxResult(RunResult):
         rows = np.arange(0, last + 1, run.print_every)
         if rows[-1] != last:
             rows = np.append(rows, last)
-        si = scene.units == "SI"
-        length, length_unit = (units.M_PER_IN, "m") if si else (1.0, "in")
-        speed, speed_unit = (units.km_h_from_in_s(1.0), "km_h") if si else (1.0 / units.IN_PER_S_PER_MPH, "mph")
-        force, force_unit = (units.N_PER_LB, "N") if si else (1.0, "lb")
+        (length, length_unit), (speed, speed_unit), (force, force_unit) = (
+            (1.0 / units.scene_factor(q, scene.units), units.scene_unit(q, scene.units).replace("/", "_"))
+            for q in ("length", "speed", "force"))
         g = units.g_from_in_s2(1.0)
         out = {"time_s": r["t"][rows]}
         for v in scene.vehicles:
@@ -272,7 +265,7 @@ class SandboxResult(RunResult):
                         f"{n}_ax_g": ax[rows] * g, f"{n}_ay_g": ay[rows] * g})
         for o in scene.occupants:
             n = o.name
-            vx, vy = _rotate(r[f"{n}.vx"], r[f"{n}.vy"], r[f"{o.vehicle}.heading"])
+            vx, vy = into_frame(r[f"{n}.vx"], r[f"{n}.vy"], r[f"{o.vehicle}.heading"])
             ax, ay = (self.filtered(i, a) for a in self.occupant_in_vehicle_frame(i, o))
             out.update({f"{n}_x_{length_unit}": r[f"{n}.x"][rows] * length,
                         f"{n}_y_{length_unit}": r[f"{n}.y"][rows] * length,

@@ -128,8 +128,6 @@ def run_scene(scene: Scene) -> SceneRun:
                      for pair in world.contacts)
     events = sorted([*world.events, *((c["max_crush_s"], "max crush", tuple(c["bodies"])) for c in contacts)],
                     key=lambda e: e[0])
-    for c in world.wall_contacts:
-        c.pop("open", None)
     return SceneRun(scene, record, contacts, tuple(events), tuple(world.wall_contacts),
                     status, round(scene.print_period / scene.dt))
 

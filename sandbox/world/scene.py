@@ -147,8 +147,7 @@ class Vehicle:
 
     def outline(self) -> list[geometry.Point]:
         """The box in the vehicle's frame, counter-clockwise, faces in the order of `FACES`."""
-        front, rear, half = self.cg_to_front, self.length - self.cg_to_front, self.width / 2
-        return [(front, -half), (front, half), (-rear, half), (-rear, -half)]
+        return geometry.box(self.cg_to_front, self.width / 2, self.length - self.cg_to_front)
 
     def ground_outline(self) -> list[geometry.Point]:
         """The box at t = 0 in ground coordinates."""

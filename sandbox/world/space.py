@@ -71,12 +71,15 @@ from sandbox.world import geometry
 from sandbox.world.scene import FACES, Face, Scene, barrier_polygon
 
 VEHICLE, BARRIER, OCCUPANT, COMPARTMENT = 1, 2, 3, 4
-_SET_FORCE, _SET_TORQUE = pymunk.Body.force.fset, pymunk.Body.torque.fset
 """Collision types."""
+_SET_FORCE, _SET_TORQUE = pymunk.Body.force.fset, pymunk.Body.torque.fset
+"""The bodies' force and torque setters (`forces` calls them directly)."""
 REST_SPEED = 1.0
 """A vehicle is at rest below this speed [in/s] (0.06 mph) ..."""
 REST_YAW_RATE = 0.01
 """... and this yaw rate [rad/s], out of contact."""
+_IN_CONTACT = np.array([True])
+"""The side law's contact flag for one pair (a pair's forces are taken only while it touches)."""
 TURNED = math.radians(50.0)
 """A vehicle in contact that turns its hitting face more than this from the struck face
 (past 45 deg, where the next face faces it better, with a margin against flicker) hits
@@ -118,7 +121,6 @@ class ContactPair:
     memory: CrushMemory = field(default_factory=lambda: CrushMemory.zeros(1))
     side_max: np.ndarray = field(default_factory=lambda: np.zeros(1))
     side_min: np.ndarray = field(default_factory=lambda: np.zeros(1))
-    slide: float = 0.0
     crush: float = 0.0
     end: float | None = None
     max_crush: float = 0.0
@@ -127,7 +129,6 @@ class ContactPair:
     tangential: float = 0.0
     crush_struck: float = 0.0
     crush_other: float = 0.0
-    centroid: tuple[float, float] | None = None
     chord: float = 0.0
     mid_struck: tuple[float, float] = (0.0, 0.0)
     """The chord's midpoint in the struck vehicle's frame (where its dent is drawn)."""
@@ -245,7 +246,8 @@ class SandboxSpace:
         self.occupant_bodies: list[pymunk.Body] = []
         self.carrier = [next(i for i, v in enumerate(scene.vehicles) if v.name == o.vehicle)
                         for o in scene.occupants]
-        self.wall_contacts: list[dict] = []
+        self.wall_contacts: list[dict] = []  # every wall contact: occupant, wall, time, impulse
+        self._walls_touching: dict[tuple[int, str], dict] = {}  # those going on, by occupant and wall
         self._wall_began = [False] * len(scene.occupants)
         for k, o in enumerate(scene.occupants):
             self._add_occupant(k, o)
@@ -275,11 +277,9 @@ class SandboxSpace:
         hook.pre_solve = lambda constraint, space: self.forces(apply=True)
         space.add(hook)
         self.occupant_positions = [body.position for body in self.occupant_bodies]
-        self.after = None
-        self.occupants_after = self._read(self.occupant_bodies)
-        self.forces(apply=False)  # t = 0: for the record
         self.after = self._read(self.bodies)
         self.occupants_after = self._read(self.occupant_bodies)
+        self.forces(apply=False)  # t = 0: for the record
         self.masses = [(b.mass, b.moment) for b in self.bodies]
         self.occupant_masses = [b.mass for b in self.occupant_bodies]
 
@@ -315,21 +315,18 @@ class SandboxSpace:
     def _wall_begin(self, arbiter, space, data) -> None:
         wall = arbiter.shapes[0]
         self._wall_began[wall.occupant] = True
-        self.wall_contacts.append({"occupant": self.scene.occupants[wall.occupant].name, "wall": wall.wall_name,
-                                   "time_s": self.t + self.dt, "impulse_lb_s": 0.0, "open": True})
+        contact = {"occupant": self.scene.occupants[wall.occupant].name, "wall": wall.wall_name,
+                   "time_s": self.t + self.dt, "impulse_lb_s": 0.0}
+        self.wall_contacts.append(contact)
+        self._walls_touching[wall.occupant, wall.wall_name] = contact
 
     def _wall_impulse(self, arbiter, space, data) -> None:
         wall = arbiter.shapes[0]
-        for c in reversed(self.wall_contacts):
-            if c["open"] and c["wall"] == wall.wall_name and c["occupant"] == self.scene.occupants[wall.occupant].name:
-                c["impulse_lb_s"] += arbiter.total_impulse.length
-                break
+        self._walls_touching[wall.occupant, wall.wall_name]["impulse_lb_s"] += arbiter.total_impulse.length
 
     def _wall_end(self, arbiter, space, data) -> None:
         wall = arbiter.shapes[0]
-        for c in self.wall_contacts:
-            if c["wall"] == wall.wall_name and c["occupant"] == self.scene.occupants[wall.occupant].name:
-                c["open"] = False
+        self._walls_touching.pop((wall.occupant, wall.wall_name), None)
 
     # -- contacts -------------------------------------------------------------------
     @staticmethod
@@ -377,8 +374,7 @@ class SandboxSpace:
         not change them)."""
         self.state = []
         self._polygons = {}
-        after = self.after if self.after is not None else self._read(self.bodies)
-        for body, (*_, vx, vy, w) in zip(self.bodies, after):
+        for body, (*_, vx, vy, w) in zip(self.bodies, self.after):
             (x, y), angle = body.position, body.angle
             self.state.append((x, y, angle, math.cos(angle), math.sin(angle), vx, vy, w))
 
@@ -397,15 +393,13 @@ class SandboxSpace:
                 struck = geometry.struck_face_pole(self.polygon(i), angle, barrier.center, centroid)
             s_idx, o_idx, b_idx, other_face = i, None, j, None
         else:
-            (ax, ay), (bx, by) = self.velocity_at(i, centroid), self.velocity_at(j, centroid)
             struck = geometry.struck_face_pair(self.polygon(i), self.polygon(j), self.state[i][2], self.state[j][2],
-                                               (bx - ax, by - ay))
+                                               self._relative_velocity(j, i, centroid))
             s_idx, o_idx = (i, j) if struck.body == 0 else (j, i)
             b_idx = None
             c, sn = self.state[s_idx][3:5]
             nx, ny = c * struck.normal[0] - sn * struck.normal[1], sn * struck.normal[0] + c * struck.normal[1]
-            normals = geometry.outward_normals(self.polygon(o_idx))
-            other_face = min(range(4), key=lambda f: normals[f][0] * nx + normals[f][1] * ny)
+            other_face = geometry.most_opposed_face(self.polygon(o_idx), (nx, ny))
         return self._new_pair(key, s_idx, o_idx, b_idx, struck.face, other_face, struck.normal, centroid)
 
     def _new_pair(self, key: tuple, s_idx: int, o_idx: int | None, b_idx: int | None, struck_face: int,
@@ -464,15 +458,14 @@ class SandboxSpace:
             return False
         poly = self.polygon(struck)
         length, mid = geometry.chord(poly[pair.struck_face], poly[(pair.struck_face + 1) % 4], o_poly)
-        if pair.pole:
-            length, mid = self._pole_width(pair, overlap, length, mid)
-        pair.centroid = centroid
-        if length <= 0.0:  # the other body no longer reaches the struck face: no force this step
-            pair.force = pair.tangential = 0.0
-            return True
         c, sn = self.state[struck][3:5]
         lnx, lny = pair.normal
         nx, ny = c * lnx - sn * lny, sn * lnx + c * lny
+        if pair.pole:
+            length, mid = self._pole_width(overlap, length, mid, (-ny, nx))
+        if length <= 0.0:  # the other body no longer reaches the struck face: no force this step
+            pair.force = pair.tangential = 0.0
+            return True
         # the mean depth over the chord, at most the overlap's deepest point behind the face
         # line: once the other body slides off the face's end the chord shrinks to a sliver
         # while the overlap keeps its area
@@ -504,7 +497,7 @@ class SandboxSpace:
         slide = (pair.mid_struck[0] - pair.anchor[0]) * -lny + (pair.mid_struck[1] - pair.anchor[1]) * lnx
         if self.side_spring is not None:
             tangential, pair.side_max, pair.side_min = side_force(np.array([slide]), pair.side_max, pair.side_min,
-                                                                  self.side_spring, np.array([True]))
+                                                                  self.side_spring, _IN_CONTACT)
             ft = float(tangential[0])
         rx, ry = self._relative_velocity(other, struck, mid)
         sliding = rx * tx + ry * ty
@@ -512,7 +505,7 @@ class SandboxSpace:
             ft = float(coulomb_friction(np.array([sliding]), np.array([f]), self.scene.contact.friction)[0]) if f \
                 else 0.0
         self.work["tangential"] -= ft * sliding * self.dt
-        pair.slide, pair.tangential = slide, ft
+        pair.tangential = ft
         # on the other body +F n at the centroid and ft t at the chord's midpoint; the struck body the opposite
         fx, fy, gx, gy = f * nx, f * ny, ft * tx, ft * ty
         if other is not None:
@@ -521,14 +514,14 @@ class SandboxSpace:
         return True
 
     # -- tires ----------------------------------------------------------------------
-    def _pole_width(self, pair: ContactPair, overlap, chord: float, mid):
-        """A pole's footprint: the overlap's width across the crush direction.  Up to the
-        pole's radius it is the chord on the face; deeper, the face's chord shrinks again
-        (the face line leaves the circle behind its centre) while the footprint stays the
-        pole's diameter, and area over the face's chord would grow without bound."""
-        c, sn = self.state[pair.struck][3:5]
-        lnx, lny = pair.normal
-        tx, ty = -(sn * lnx + c * lny), c * lnx - sn * lny
+    @staticmethod
+    def _pole_width(overlap, chord: float, mid, along_face):
+        """A pole's footprint: the overlap's width across the crush direction (along the
+        face, `along_face`).  Up to the pole's radius it is the chord on the face; deeper, the
+        face's chord shrinks again (the face line leaves the circle behind its centre) while
+        the footprint stays the pole's diameter, and area over the face's chord would grow
+        without bound."""
+        tx, ty = along_face
         along = [px * tx + py * ty for px, py in overlap]
         width = max(along) - min(along)
         if width <= chord:

@@ -87,7 +87,7 @@ def crash(curve: CrushCurve, out: Path, speed_mph: float) -> None:
     result = simulate(deck, record="steps")
     paths = {"txt": out / "bumper_crash.txt", "json": out / "bumper_crash.json"}
     check_outputs([("txt", paths["txt"], "text"), ("json", paths["json"], "json")])
-    write_atomic(paths["txt"], report_text(simulate(deck)))
+    write_atomic(paths["txt"], report_text(result.every(deck.print_every)))
     write_atomic(paths["json"], json_text(result))
     total = -result.force[0].sum(axis=1)  # compression, lb
     peak = total.argmax()

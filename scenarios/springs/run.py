@@ -37,8 +37,8 @@ def run(name: str, out: Path) -> None:
         deck = deck.with_control(**PROBLEMS[name])
     paths = {kind: out / f"{name}.{kind}" for kind in ("txt", "csv", "json", "png", "gif")}
     check_outputs([(kind, path, "text" if kind == "txt" else kind) for kind, path in paths.items()])
-    printed = simulate(deck)
     result = simulate(deck, record="steps")
+    printed = result.every(deck.print_every)
     fps = ANIMATION.get(name, 10.0)
     write_atomic(paths["txt"], report_text(printed))
     write_atomic(paths["csv"], csv_text(printed))
