@@ -111,7 +111,7 @@ def ft_lb_from_in_lb(energy_in_lb):
 
 N_PER_LB = 4.4482216152605
 """Force conversion [N/lbf]: the pound-force, exact by definition (0.45359237 kg x g_n)."""
-FORCE_IN_LB = {"lb": 1.0, "kip": 1000.0, "N": 0.22480894387, "kN": 224.80894387}
+FORCE_IN_LB = {"lb": 1.0, "kip": 1000.0, "N": 1.0 / N_PER_LB, "kN": 1000.0 / N_PER_LB}
 """Forces [lb] per unit of each force unit a frame may be given in."""
 LENGTH_IN_IN = {"in": 1.0, "ft": IN_PER_FT, "mm": 1 / 25.4, "m": 1 / M_PER_IN}
 """Lengths [in] per unit of each length unit a frame may be given in."""
