@@ -193,13 +193,13 @@ def vehicle_severity(v: VehicleRecord, cfc: int | None = None, flail: str = "sta
     out.put("peak_accel_time_s", lambda: shape().time_of_peak)
     out.put("oiv_m_s", lambda: {"longitudinal": float(units.m_s_from_in_s(flail_model().oiv_x)),
                                 "lateral": float(units.m_s_from_in_s(flail_model().oiv_y))})
-    out.put("ora_g", lambda: {"longitudinal": float(units.g_from_in_s2(flail_model().ora_x)),
-                              "lateral": float(units.g_from_in_s2(flail_model().ora_y))})
+    out.put("ora_g", lambda: {"longitudinal": float(units.g_standard_from_in_s2(flail_model().ora_x)),
+                              "lateral": float(units.g_standard_from_in_s2(flail_model().ora_y))})
     out.put("occupant_impact_time_s", lambda: flail_model().impact_time)
     out.data["nchrp_350_limits"] = {"oiv_m_s": {"preferred": OIV_PREFERRED_M_S, "maximum": OIV_LIMIT_M_S},
                                     "ora_g": {"preferred": ORA_PREFERRED_G, "maximum": ORA_LIMIT_G}}
     out.put("thiv_km_h", lambda: float(units.km_h_from_in_s(head().thiv)))
-    out.put("phd_g", lambda: float(units.g_from_in_s2(head().phd)))
+    out.put("phd_g", lambda: float(units.g_standard_from_in_s2(head().phd)))
     out.put("asi", lambda: asi(v.t, ax, ay).asi)
     return out.data
 

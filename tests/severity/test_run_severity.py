@@ -230,3 +230,20 @@ def test_pyisomme_reads_the_same_samples(capsys, tmp_path):
         np.testing.assert_allclose(channels[code]["data"], values, rtol=1e-12, atol=1e-12)
         np.testing.assert_allclose(channels[code]["t"], t, rtol=0, atol=1e-9)
     assert "m" in channels["10VEHC000000ACX0"]["unit"]
+
+
+def test_ora_and_phd_are_in_standard_gravity():
+    """A constant 10 g_n deceleration (9.80665 m/s^2 each, EN 1317 and NCHRP 350's unit):
+    its ORA and PHD read 10 g, not the 9.99 g of the report's 386.4 in/s^2."""
+    from reference.severity.summary import VehicleRecord, vehicle_severity
+
+    t = np.arange(0.0, 0.4, 1e-4)
+    a = np.full(t.size, -10.0 * units.G_STANDARD)
+    zero = np.zeros(t.size)
+    mass = units.mass_from_weight(3000.0)
+    record = VehicleRecord("car", mass, t, a, zero, zero, mass * a, zero, (0.0, t[-1]),
+                           vx=units.in_s_from_mph(60.0) + a * t, vy=zero)
+    table = vehicle_severity(record)
+    assert table["ora_g"]["longitudinal"] == pytest.approx(10.0, rel=1e-9)
+    assert table["phd_g"] == pytest.approx(10.0, rel=1e-9)
+
