@@ -88,6 +88,18 @@ def test_each_scenario_keeps_its_own_extras():
     assert joined.extras[0]["wall_contacts"] == [] and joined.extras[1]["wall_contacts"]
 
 
+@pytest.mark.parametrize("name", ["side", "sandbox"])
+def test_scenario_and_concatenate_keep_the_filter_and_flail_space(name):
+    """A result the command line set to CFC 180 and the compartment's flail space stays so
+    when it is split into scenarios and joined again."""
+    import dataclasses
+
+    result = dataclasses.replace(results()[name], cfc=180, flail="compartment")
+    one = result.scenario(1)
+    joined = type(result).concatenate([result.scenario(1), result.scenario(0)])
+    assert (one.cfc, one.flail) == (joined.cfc, joined.flail) == (180, "compartment")
+
+
 def test_methods_by_name():
     assert set(methods.methods("side_impact")) == {"ctvdyn", "pymunk-report", "pymunk"}
     assert set(methods.methods("springs")) == {"rmn12", "pymunk-report", "pymunk"}

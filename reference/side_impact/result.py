@@ -153,7 +153,8 @@ class SideImpactResult(RunResult):
 
     @classmethod
     def concatenate(cls, parts: Sequence[SideImpactResult]) -> SideImpactResult:
-        """One result of the scenarios of `parts`, in order (same mode, method, record)."""
+        """One result of the scenarios of `parts`, in order (same mode, method, record, filter and
+        flail space)."""
         first = parts[0]
         row_base = np.cumsum([0] + [len(p.rows) for p in parts[:-1]])
         ev_base = np.cumsum([0] + [len(p.event_time) for p in parts[:-1]])
@@ -172,6 +173,7 @@ class SideImpactResult(RunResult):
             status=np.concatenate([p.status for p in parts]),
             fields=first.fields,
             extras=tuple(e for p in parts for e in p.extras),
+            cfc=first.cfc, flail=first.flail,
         )
 
     def __len__(self) -> int:
@@ -192,7 +194,7 @@ class SideImpactResult(RunResult):
             offsets=np.array([0, r1 - r0]), event_offsets=np.array([0, e1 - e0]),
             event_time=self.event_time[e0:e1], event_code=self.event_code[e0:e1],
             summary={k: v[i:i + 1] for k, v in self.summary.items()}, status=self.status[i:i + 1],
-            fields=self.fields, extras=(self.extras[i],),
+            fields=self.fields, extras=(self.extras[i],), cfc=self.cfc, flail=self.flail,
         )
 
     def column(self, name: str, i: int = 0) -> np.ndarray:
