@@ -65,3 +65,22 @@ mz = 0.0
 node = 2
 dof = "y"
 """
+
+
+def locked_wheels_toml(mu: float, speed: float, dt: float, heading: float = 0.0) -> str:
+    """A 3700 lb car braking on four locked wheels (friction `mu`) from `speed` [mph] on
+    `heading` [deg], alone: a scene whose closed form is v^2/(2 mu g) to rest."""
+    return f"""
+[run]
+dt = {dt}
+stop = 10
+[[vehicle]]
+name = "car"
+weight = 3700
+length = 190
+width = 78
+position = [0.0, 0.0]
+heading = {heading}
+speed = {speed}
+tires = {{ law = "friction_circle", cornering_stiffness = 250, mu = {mu}, braking = 1.0 }}
+"""

@@ -438,6 +438,7 @@ def _side_closed_form():
 def _sandbox_closed_forms():
     from scipy import integrate, optimize
     from sandbox.world import simulate
+    from tests.helpers import locked_wheels_toml
     from tests.world import test_closed_forms as tc
     rows = []
     k, omega = 4000.0, math.sqrt(4000.0 / tc.MASS)
@@ -478,20 +479,7 @@ def _sandbox_closed_forms():
     got = (m1 * rec["bullet.vx"][-1] + m2 * rec["target.vx"][-1]) / (m1 + m2)
     rows.append(("", "common velocity m1 v1/(m1 + m2) [in/s]", f(common, 6), f(got, 6), rel(got / common - 1)))
     for mu_, speed in ((0.8, 40.0), (0.3, 25.0)):
-        scene = tc.Scene.from_toml(f"""
-[run]
-dt = 5e-4
-stop = 10
-[[vehicle]]
-name = "car"
-weight = 3700
-length = 190
-width = 78
-position = [0.0, 0.0]
-heading = 20
-speed = {speed}
-tires = {{ law = "friction_circle", cornering_stiffness = 250, mu = {mu_}, braking = 1.0 }}
-""")
+        scene = tc.Scene.from_toml(locked_wheels_toml(mu_, speed, 5e-4, heading=20.0))
         car = simulate(scene).summary_dict()["vehicles"]["car"]
         distance = (speed * tc.MPH) ** 2 / (2 * mu_ * tc.G)
         got = math.hypot(*car["rest_position_in"])

@@ -15,6 +15,7 @@ from scipy import integrate, optimize
 
 from reference import units
 from sandbox.world import Scene, simulate
+from tests.helpers import locked_wheels_toml
 
 G = units.G  # the report's g [in/s^2]: weight / mass
 MPH = units.IN_PER_S_PER_MPH
@@ -213,20 +214,7 @@ def test_locked_wheels_stop_in_v2_over_2_mu_g(mu, speed):
     """A car braking on four locked wheels decelerates at mu g: it stops after
     v^2/(2 mu g) in v/(mu g); the run ends when it is at rest."""
     dt = 5e-4
-    scene = Scene.from_toml(f"""
-[run]
-dt = {dt}
-stop = 10
-[[vehicle]]
-name = "car"
-weight = 3700
-length = 190
-width = 78
-position = [0.0, 0.0]
-heading = 20
-speed = {speed}
-tires = {{ law = "friction_circle", cornering_stiffness = 250, mu = {mu}, braking = 1.0 }}
-""")
+    scene = Scene.from_toml(locked_wheels_toml(mu, speed, dt, heading=20.0))
     result = simulate(scene)
     summary = result.summary_dict()
     v = speed * MPH

@@ -13,20 +13,9 @@ from sandbox.study import sweep
 from sandbox.study.scenes import SceneStudy
 from sandbox.world import Scene
 from tests.cli.test_bad_input import cli, refused
+from tests.helpers import locked_wheels_toml
 
-BRAKING = """
-[run]
-dt = 0.001
-stop = 10
-[[vehicle]]
-name = "car"
-weight = 3700
-length = 190
-width = 78
-position = [0.0, 0.0]
-speed = 40
-tires = { law = "friction_circle", cornering_stiffness = 250, mu = 0.8, braking = 1.0 }
-"""
+BRAKING = locked_wheels_toml(0.8, 40, 0.001)
 
 
 def stopping_distance(speed_mph, mu):
