@@ -322,16 +322,20 @@ def _dask_runner(scheduler: str):
                 raise DeckError(f"--scheduler {scheduler!r}: cannot reach a Dask scheduler there "
                                 f"({type(exc).__name__}); give an address like tcp://host:8786 "
                                 "or local:N") from None
+        futures = []
         try:
             threads = max(sum(client.nthreads().values()), 1)
             size = max(1, min(batch, math.ceil(len(ok) / (2 * threads))))
             parts = [ok[k:k + size] for k in range(0, len(ok), size)]
-            study_future = client.scatter(study, broadcast=True)
-            futures = [client.submit(_run_values, study_future, {k: c[idx] for k, c in varied.items()},
-                                     pure=False) for idx in parts]
-            for idx, future in zip(parts, futures):
+            futures.append(client.scatter(study, broadcast=True))
+            futures += [client.submit(_run_values, futures[0], {k: c[idx] for k, c in varied.items()},
+                                      pure=False) for idx in parts]
+            for idx, future in zip(parts, futures[1:]):
                 yield idx, future.result()
         finally:
+            # let go of the scattered study and what is left before the workers go: removing a
+            # worker that holds scattered data the client still wants is logged as an error
+            client.cancel(futures)
             client.close()
             if cluster is not None:
                 cluster.close()
