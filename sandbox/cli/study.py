@@ -17,7 +17,7 @@ from sandbox.io.safety import (
     InputError,
     Output,
     check_outputs,
-    check_writable_folder,
+    check_output_folder,
     write_outputs,
 )
 
@@ -57,17 +57,9 @@ def figure_files(folder: str | None, case_figures: dict) -> list[tuple[str, Path
 def _folder_to_make(folder: str | None) -> Path | None:
     """The --figures folder if it is still to be made; None if it exists (or is not asked
     for).  Refuses a file, or a folder whose parent is missing or not writable."""
-    if folder is None:
+    if folder is None or check_output_folder(folder, f"--figures {folder}"):
         return None
-    real = Path(os.path.realpath(folder))
-    if real.exists() and not real.is_dir():
-        raise InputError(f"--figures {folder}: is a file, not a folder")
-    if real.is_dir():
-        return None
-    if not real.parent.is_dir():
-        raise InputError(f"--figures {folder}: folder {real.parent} does not exist")
-    check_writable_folder(real.parent, f"--figures {folder}")
-    return real
+    return Path(os.path.realpath(folder))
 
 
 def run(args) -> int:

@@ -32,7 +32,7 @@ import numpy as np
 from reference import units
 from reference.core import InputError
 from reference.severity.summary import cfc_filtered
-from sandbox.io.safety import check_writable_folder
+from sandbox.io.safety import check_output_folder
 
 FILTER_CLASS = {None: "0", 1000: "A", 600: "B", 180: "C", 60: "D"}
 MAX_OBJECTS = 9
@@ -86,16 +86,8 @@ def data_set(vehicles, occupants, *, test: str = "CRASHSANDBOX", title: str = ""
 
 def check_folder(path: str | os.PathLike) -> Path:
     """Refuse, before a run, a --mme folder that exists and is not empty, or is not a folder."""
-    path = Path(path)
-    if path.is_symlink() or (path.exists() and not path.is_dir()):
-        raise InputError(f"--mme {path}: exists and is not a folder; give a new or empty folder")
-    if path.is_dir() and any(path.iterdir()):
-        raise InputError(f"--mme {path}: the folder is not empty; give a new or empty folder (nothing is "
-                         "overwritten)")
-    if not path.parent.is_dir():
-        raise InputError(f"--mme {path}: its parent folder {path.parent} does not exist")
-    check_writable_folder(path.parent, f"--mme {path}")
-    return path
+    check_output_folder(path, f"--mme {path}", whole=True)
+    return Path(path)
 
 
 def write_folder(path: str | os.PathLike, files: dict[str, str]) -> None:

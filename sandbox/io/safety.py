@@ -99,7 +99,7 @@ def sniff_kind(path: str | os.PathLike) -> str | None:
 
 
 def _describe(mode: int) -> str:
-    for test, name in ((stat.S_ISDIR, "a folder"), (stat.S_ISCHR, "a character device"),
+    for test, name in ((stat.S_ISREG, "a file"), (stat.S_ISLNK, "a symbolic link"), (stat.S_ISDIR, "a folder"), (stat.S_ISCHR, "a character device"),
                        (stat.S_ISBLK, "a block device"), (stat.S_ISFIFO, "a FIFO (named pipe)"),
                        (stat.S_ISSOCK, "a socket")):
         if test(mode):
@@ -114,9 +114,49 @@ def ordinary_mode() -> int:
     return 0o666 & ~mask
 
 
+def stat_or_none(path: str | os.PathLike, where: str, *, follow: bool = True) -> os.stat_result | None:
+    """The status of `path` (of a link's target, if `follow`); None where nothing is there.  A path that
+    cannot be looked at (a folder above it that the user may not search) is refused in one
+    line, naming `where`."""
+    try:
+        return os.stat(path, follow_symlinks=follow)
+    except (FileNotFoundError, NotADirectoryError):
+        return None
+    except OSError as exc:
+        raise InputError(f"{where}: cannot be examined ({exc.strerror})") from None
+
+
+def check_output_folder(path: str | os.PathLike, where: str, *, whole: bool = False) -> bool:
+    """That files can be written into the folder `path`: an existing folder, or a new name in
+    a folder where a file can be made.  Returns whether it exists.  A folder written `whole`
+    (made beside it, then moved into place) must be new or empty, and not a symbolic link."""
+    info = stat_or_none(path, where, follow=not whole)
+    if info is None or whole:
+        check_writable_folder(Path(os.path.realpath(path)).parent, where)
+    if info is None:
+        return False
+    if stat.S_ISLNK(info.st_mode):
+        raise InputError(f"{where}: is a symbolic link; give a new or empty folder")
+    if not stat.S_ISDIR(info.st_mode):
+        raise InputError(f"{where}: is {_describe(info.st_mode)}, not a folder; give a folder or a new name")
+    if whole:
+        try:
+            with os.scandir(path) as entries:
+                found = next(entries, None)
+        except OSError as exc:
+            raise InputError(f"{where}: cannot be read ({exc.strerror})") from None
+        if found is not None:
+            raise InputError(f"{where}: the folder is not empty; give a new or empty folder (nothing is "
+                             "overwritten)")
+    return True
+
+
 def check_writable_folder(folder: Path, where: str) -> None:
-    """That a file can be made in `folder`, by making one and removing it: permissions
-    alone do not tell (root passes them on a read-only mount, /proc or /sys)."""
+    """That `folder` exists and a file can be made in it, by making one and removing it:
+    permissions alone do not tell (root passes them on a read-only mount, /proc or /sys)."""
+    info = stat_or_none(folder, where)
+    if info is None or not stat.S_ISDIR(info.st_mode):
+        raise InputError(f"{where}: folder {folder} does not exist")
     try:
         fd, tmp = tempfile.mkstemp(dir=folder, prefix=".crash-sandbox-probe.", suffix=".tmp")
     except OSError as exc:
@@ -135,16 +175,10 @@ def _check_one(out: Output, protected: set[Path]) -> Target:
     real = Path(os.path.realpath(out.path))
     if real in protected:
         raise InputError(f"{where}: that is an input of this run; choose another file")
-    parent = real.parent
-    if not parent.is_dir():
-        raise InputError(f"{where}: folder {parent} does not exist")
-    check_writable_folder(parent, where)
-    try:
-        info = os.stat(real)
-    except FileNotFoundError:
+    check_writable_folder(real.parent, where)
+    info = stat_or_none(real, where)
+    if info is None:
         return Target(out, real, ordinary_mode())
-    except OSError as exc:
-        raise InputError(f"{where}: cannot be examined ({exc.strerror})") from None
     if not stat.S_ISREG(info.st_mode):
         raise InputError(f"{where}: is {_describe(info.st_mode)}; an output must be a regular file "
                          "or a new name" + (" (or - for standard output)" if out.kind in TEXT_KINDS else ""))

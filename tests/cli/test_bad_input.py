@@ -159,6 +159,56 @@ def test_a_folder_where_no_file_can_be_made_is_refused_before_the_run(capsys, tm
     assert files(tmp_path) == []
 
 
+LOCKED_OUTPUTS = [(("side", "--quiet"), "--csv", "sub/o.csv"), (("side", "--quiet"), "--mme", "sub"),
+                  (("study", "table-iii-3", "--quiet"), "--figures", "sub"),
+                  (("sandbox", SCENES / "appendix_a.toml", "--quiet"), "--gif", "sub/x.gif")]
+
+
+def _lock(monkeypatch, folder: Path) -> None:
+    """Look at `folder` as a normal user does when its search permission is off: any path
+    inside it cannot be examined (EACCES).  Root passes permissions, so the test plays the
+    kernel's part for root; `test_a_folder_the_user_may_not_search` below does it for real."""
+    import errno
+
+    def guarded(real):
+        def call(path, *args, **kwargs):
+            if isinstance(path, (str, os.PathLike)) and os.fspath(path).startswith(f"{folder}{os.sep}"):
+                raise PermissionError(errno.EACCES, os.strerror(errno.EACCES), os.fspath(path))
+            return real(path, *args, **kwargs)
+        return call
+
+    for name in ("stat", "lstat", "open", "mkdir", "scandir"):
+        monkeypatch.setattr(os, name, guarded(getattr(os, name)))
+
+
+@pytest.mark.parametrize("command, option, inside", LOCKED_OUTPUTS)
+def test_an_output_under_a_folder_that_cannot_be_searched(capsys, tmp_path, monkeypatch, command, option,
+                                                          inside):
+    """One line naming the option, no traceback, nothing written (a PermissionError traceback
+    came out of the checks themselves)."""
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    _lock(monkeypatch, locked)
+    refused(capsys, *command, "--json", tmp_path / "o.json", option, locked / inside,
+            words=[option, "cannot be examined (Permission denied)"])
+    monkeypatch.undo()
+    assert files(tmp_path) == ["locked"] and files(locked) == []
+
+
+@pytest.mark.skipif(os.name != "posix" or os.geteuid() == 0,
+                    reason="root may search any folder; the test above plays a normal user for root")
+@pytest.mark.parametrize("command, option, inside", LOCKED_OUTPUTS)
+def test_a_folder_the_user_may_not_search(capsys, tmp_path, command, option, inside):
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    locked.chmod(0)
+    try:
+        refused(capsys, *command, option, locked / inside, words=[option, "Permission denied"])
+    finally:
+        locked.chmod(0o755)
+    assert files(locked) == []
+
+
 def test_a_write_that_fails_midway_is_one_line_and_leaves_the_file(capsys, tmp_path, monkeypatch):
     """A disk that fills while writing: exit 2, one line, the earlier file as it was."""
     import errno
