@@ -16,6 +16,14 @@ PAD_SAMPLES = 100
 """Fewest samples in the extension at each end (ISO 6487, Annex A)."""
 START_SAMPLES = 10
 """Samples averaged to start each pass (ISO 6487, Annex A)."""
+MIN_SAMPLES = 4
+"""Fewest samples a record needs to be filtered."""
+
+
+def largest_step(cfc: int) -> float:
+    """The sampling interval a CFC `cfc` filter needs to stay below [s]: its design
+    frequency below the Nyquist frequency (wd dt / 2 = pi / 2)."""
+    return 1 / (2 * DESIGN_FACTOR * cfc)
 
 
 def _coefficients(dt: float, cfc: int) -> tuple[float, float, float, float, float]:
@@ -107,13 +115,13 @@ def cfc_filter(x, dt: float, cfc: int) -> np.ndarray:
     if cfc not in CFC_CLASSES:
         raise ValueError(f"cfc = {cfc!r} is not a channel frequency class; valid: "
                          f"{', '.join(map(str, CFC_CLASSES))}")
-    limit = 1 / (2 * DESIGN_FACTOR * cfc)  # wd dt / 2 = pi / 2
+    limit = largest_step(cfc)
     if not 0 < dt < limit:
         raise ValueError(f"a CFC {cfc} filter needs 0 < dt < {limit:.6g} s (design frequency "
                          f"{DESIGN_FACTOR * cfc:g} Hz below Nyquist), got dt = {dt:g} s")
     x = np.asarray(x, dtype=np.float64)
-    if x.ndim != 1 or x.size < 4:
-        raise ValueError(f"x must be a 1-D record of at least 4 samples, got shape {x.shape}")
+    if x.ndim != 1 or x.size < MIN_SAMPLES:
+        raise ValueError(f"x must be a 1-D record of at least {MIN_SAMPLES} samples, got shape {x.shape}")
     n = x.size
     pad = min(max(PAD_SAMPLES, round(PAD_TIME / dt)), n - 1)
     extended = np.concatenate((2 * x[0] - x[pad:0:-1], x, 2 * x[-1] - x[-2:-2 - pad:-1]))

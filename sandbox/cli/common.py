@@ -90,9 +90,33 @@ def check_mme(args):
     return check_folder(args.mme)
 
 
+def check_cfc(args, dt: float, where: str) -> None:
+    """Refuse, before the run, a --cfc class that the record's step `dt` [s] (named `where`)
+    cannot carry."""
+    from reference.severity.filters import CFC_CLASSES, DESIGN_FACTOR, largest_step
+
+    cfc = getattr(args, "cfc", None)
+    if cfc is None or dt < largest_step(cfc):
+        return
+    fits = [str(c) for c in CFC_CLASSES if dt < largest_step(c)]
+    valid = f"the classes this step allows: {', '.join(fits)}" if fits else "no class fits this step"
+    raise InputError(f"--cfc {cfc}: needs a step below {num(largest_step(cfc))} s (its design frequency "
+                     f"{num(DESIGN_FACTOR * cfc)} Hz under the Nyquist frequency), and {where} = {num(dt)} s; "
+                     f"{valid}")
+
+
 def with_severity(args, result):
-    """The result with the --cfc class, and the --mme data set's files (None without)."""
+    """The result with the --cfc class, and the --mme data set's files (None without).  A
+    record too short to be filtered is refused in one line."""
     import dataclasses
+
+    from reference.severity.filters import MIN_SAMPLES
+
+    if getattr(args, "cfc", None):
+        samples = len(result.severity_records(0)[0][0].t)
+        if samples < MIN_SAMPLES:
+            raise InputError(f"--cfc {args.cfc}: the run's record has {samples} sample{'s' * (samples != 1)} "
+                             f"(it ended at once); a filter needs at least {MIN_SAMPLES}: run it without --cfc")
 
     if getattr(args, "cfc", None) or getattr(args, "flail_space", "standard") != "standard":
         result = dataclasses.replace(result, cfc=args.cfc, flail=args.flail_space)

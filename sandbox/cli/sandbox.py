@@ -11,6 +11,7 @@ from sandbox.cli.common import (
     EXIT_RUN_FAILED,
     add_outputs,
     add_severity,
+    check_cfc,
     check_mme,
     check_steps,
     checked,
@@ -77,6 +78,7 @@ def run(args) -> int:
     scene = load(args)
     gif = gif_settings(args)
     check_steps(step_count(scene), dt=scene.dt, stop=scene.stop, names=("dt", "stop"), warn=warn)
+    check_cfc(args, scene.dt, "--dt" if args.dt is not None else "[run] dt")
     if gif is not None:
         gif.check_size(scene.stop)
     targets, _ = checked(args, ("csv", "json", "gif", "png", "html"), inputs=[args.scene])

@@ -16,6 +16,7 @@ from sandbox.cli.common import (
     add_method_arguments,
     add_outputs,
     add_severity,
+    check_cfc,
     check_mme,
     check_steps,
     checked,
@@ -125,6 +126,7 @@ def run(args) -> int:
     n_steps, _ = step_counts(deck.as_array())
     check_steps(int(n_steps[0]), dt=deck.calc_period, stop=deck.stop_time,
                 names=("calc_period", "stop_time"), warn=warn)
+    check_cfc(args, deck.calc_period, "--dt" if args.dt is not None else "calc_period")
     if gif is not None:
         gif.check_size(n_steps[0] * deck.calc_period)
     targets, _ = checked(args, ("csv", "json", "gif", "png", "html"), inputs=[args.deck])

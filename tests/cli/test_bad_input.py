@@ -380,6 +380,36 @@ def test_a_print_period_must_be_a_multiple_of_the_step(capsys):
     assert code == 0 and "    .008" in out
 
 
+def _cfc_step(cfc: int) -> str:
+    """The largest sampling interval of a CFC filter as the message prints it: the design
+    frequency 2.0775 CFC below the Nyquist frequency (SAE J211-1, Appendix C)."""
+    return f"{1 / (2 * 2.0775 * cfc):.6g} s"
+
+
+@pytest.mark.parametrize("args, words", [
+    (("sandbox", SCENES / "t_bone.toml", "--cfc", "600"), ["--cfc 600", _cfc_step(600), "[run] dt = 0.0005 s",
+                                                           "allows: 60, 180"]),
+    (("sandbox", SCENES / "t_bone.toml", "--cfc", "60", "--dt", "0.005"), ["--cfc 60", _cfc_step(60),
+                                                                          "--dt = 0.005 s", "no class fits"]),
+    (("side", "--cfc", "1000"), ["--cfc 1000", _cfc_step(1000), "calc_period = 0.001 s", "allows: 60, 180"]),
+    (("side", "--cfc", "600", "--dt", "0.0005"), ["--cfc 600", "--dt = 0.0005 s", "allows: 60, 180"])])
+def test_a_cfc_class_the_step_cannot_carry_is_refused_before_the_run(capsys, tmp_path, args, words):
+    """A ValueError traceback came out of the filter after the run."""
+    refused(capsys, *args, "--quiet", "--json", tmp_path / "o.json", words=words)
+    assert files(tmp_path) == []
+
+
+def test_a_record_too_short_to_filter_is_said_so(capsys, tmp_path):
+    """A parked car is at rest at the first step: two samples, which no filter takes."""
+    scene = tmp_path / "parked.toml"
+    scene.write_text('[[vehicle]]\nname = "car"\nweight = 3700\nlength = 190\nwidth = 70\n'
+                     "position = [0.0, 0.0]\n")
+    refused(capsys, "sandbox", scene, "--cfc", "60", "--json", tmp_path / "o.json",
+            words=["--cfc 60", "2 samples", "at least 4", "without --cfc"])
+    assert files(tmp_path) == ["parked.toml"]
+    assert cli(capsys, "sandbox", scene, "--quiet", "--json", tmp_path / "o.json")[0] == 0
+
+
 def test_a_toml_string_is_not_a_number(capsys, tmp_path):
     deck = tmp_path / "deck.toml"
     deck.write_text('restraint_stiffness = "600"\n')
