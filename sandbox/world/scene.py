@@ -59,6 +59,7 @@ The file (independent checks write such files, so the names are fixed)::
                               # report's fixed limits: false)
     [[barrier]]
     kind = "wall"             # start = [x, y], end = [x, y]; the vehicles' side is open
+    name = "wall"             # default "barrier k"; a name no vehicle or occupant has
     start = [400.0, -300.0]
     end = [400.0, 300.0]
     # kind = "pole": center = [x, y], radius = 6
@@ -226,6 +227,8 @@ class Barrier:
     """A rigid wall along a segment, thick on the side away from the vehicles, or a pole."""
 
     kind: str
+    name: str
+    """As given (letters, digits, _ and -), else "barrier k" for the k-th [[barrier]]."""
     start: tuple[float, float] = (0.0, 0.0)
     end: tuple[float, float] = (0.0, 0.0)
     center: tuple[float, float] = (0.0, 0.0)
@@ -378,11 +381,11 @@ class _Reader:
         vehicles = tuple(self.vehicle(v, k) for k, v in enumerate(self.tables(data, "vehicle"), start=1))
         if not vehicles:
             self.fail("", "a scene needs at least one [[vehicle]]")
-        self.unique([v.name for v in vehicles], "vehicle")
         occupants = tuple(self.occupant(o, k, vehicles)
                           for k, o in enumerate(self.tables(data, "occupant"), start=1))
-        self.unique([o.name for o in occupants], "occupant")
         barriers = tuple(self.barrier(b, k, vehicles) for k, b in enumerate(self.tables(data, "barrier"), start=1))
+        self.unique([(part, body.name) for part, bodies in (("vehicle", vehicles), ("occupant", occupants),
+                                                             ("barrier", barriers)) for body in bodies])
         contact = self.contact(data.get("contact", {}))
         self.no_overlap(vehicles, barriers)
         self.check_step(dt, vehicles, bool(barriers))
@@ -397,10 +400,16 @@ class _Reader:
             self.fail("", f"{key} must be an array of tables [[{key}]]")
         return value
 
-    def unique(self, names: list[str], what: str) -> None:
-        twice = [n for k, n in enumerate(names) if n in names[:k]]
-        if twice:
-            self.fail(f"[[{what}]]", f"name {twice[0]!r} is given twice; names must differ")
+    def unique(self, named: list[tuple[str, str]]) -> None:
+        """Refuse a name given to two bodies (vehicles, occupants and barriers together: a
+        record, a contact and a CSV column are known by the name)."""
+        first: dict[str, str] = {}
+        for part, name in named:
+            if name in first:
+                self.fail(f"[[{part}]]", f"name {name!r} is given twice ({'an' if first[name][0] in 'aeiou' else 'a'} "
+                                         f"{first[name]} has it); every "
+                                         "vehicle, occupant and barrier needs a name of its own")
+            first[name] = part
 
     def vehicle(self, data: dict, k: int) -> Vehicle:
         mass_key = "weight" if self.system == "US" else "mass"
@@ -587,11 +596,12 @@ class _Reader:
     def barrier(self, data: dict, k: int, vehicles: tuple[Vehicle, ...]) -> Barrier:
         where = f"[[barrier]] {k}"
         kind = self.choice(data, "kind", where, ("wall", "pole"))
+        name = self.name(data, "name", where) if "name" in data else f"barrier {k}"
         if kind == "pole":
-            self.table(data, where, ("kind", "center", "radius"), ("center", "radius"))
-            return Barrier("pole", center=self.point(data, "center", where),
+            self.table(data, where, ("kind", "name", "center", "radius"), ("center", "radius"))
+            return Barrier("pole", name, center=self.point(data, "center", where),
                            radius=self.number(data, "radius", where, "length", 0.0, 500.0))
-        self.table(data, where, ("kind", "start", "end"), ("start", "end"))
+        self.table(data, where, ("kind", "name", "start", "end"), ("start", "end"))
         start, end = self.point(data, "start", where), self.point(data, "end", where)
         length = math.hypot(end[0] - start[0], end[1] - start[1])
         if length == 0:
@@ -602,7 +612,7 @@ class _Reader:
         if len(sides) > 1:
             self.fail(where, "vehicles start on both sides of the wall; the side they start on is its open side")
         sign = sides.pop()
-        return Barrier("wall", start=start, end=end, normal=(sign * normal[0], sign * normal[1]))
+        return Barrier("wall", name, start=start, end=end, normal=(sign * normal[0], sign * normal[1]))
 
     def flag(self, data: dict, key: str, where: str, default: bool = True) -> bool:
         value = data.get(key, default)
@@ -689,9 +699,9 @@ class _Reader:
                 if geometry.area_centroid(geometry.clip(a, outlines[j]))[0] > TOUCH_AREA:
                     self.fail("", f"vehicles {vehicles[i].name!r} and {vehicles[j].name!r} overlap at t = 0; "
                                   "place them apart")
-            for k, barrier in enumerate(barriers, start=1):
+            for barrier in barriers:
                 if geometry.area_centroid(geometry.clip(a, barrier_polygon(barrier)))[0] > TOUCH_AREA:
-                    self.fail("", f"vehicle {vehicles[i].name!r} overlaps barrier {k} at t = 0; place it apart")
+                    self.fail("", f"vehicle {vehicles[i].name!r} overlaps {barrier.name} at t = 0; place it apart")
 
 
 TOUCH_AREA = 1e-6

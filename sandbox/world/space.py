@@ -616,7 +616,7 @@ class SandboxSpace:
         return geometry.most_opposed_face(self.polygon(pair.struck), (dx, dy))
 
     def names(self, pair: ContactPair) -> tuple[str, ...]:
-        other = (self.vehicles[pair.other].name if pair.other is not None else f"barrier {pair.barrier + 1}")
+        other = (self.vehicles[pair.other].name if pair.other is not None else self.scene.barriers[pair.barrier].name)
         return (self.vehicles[pair.struck].name, other)
 
     def _other_face_strips(self, pair: ContactPair, a, u, inward, strips) -> np.ndarray:

@@ -98,7 +98,8 @@ KEYS = [f.name for f in FIELDS] + [str(n) for n in range(0, 35)] + [
     "fx", "fy", "mz", "dof", "scheme", "walls", "wall_restitution", "vehicle", "occupant", "barrier",
     "contact", "run", "weight", "length", "width", "position", "heading", "speed", "crush", "tires", "law",
     "stiffness", "limit", "kind", "start", "end", "center", "radius", "friction", "side_stiffness",
-    "restraint", "compartment", "name", "stop", "curve", "front", "rear", "left", "right", "mu", "braking"]
+    "restraint", "compartment", "name", "stop", "curve", "front", "rear", "left", "right", "mu", "braking",
+    "strips", "restitution", "crushable_depth", "per_width", "damping", "intrusion", "coupled", "yaw_rate"]
 scalars = st.one_of(
     st.integers(min_value=-10 ** 30, max_value=10 ** 30), st.floats(allow_nan=True, allow_infinity=True),
     st.booleans(), st.text(alphabet=string.printable, max_size=12),
@@ -246,11 +247,20 @@ def test_random_frames_in_range(tmp_path_factory, capsys, frame):
     run_everywhere(frame, ".toml", tmp_path_factory.mktemp("frame"), capsys, ["frame"])
 
 
+FACE_EXTRAS = st.builds(
+    lambda e, d: "".join((f", restitution = {e!r}" if e is not None else "",
+                          f", crushable_depth = {d!r}" if d is not None else "")),
+    st.one_of(st.none(), st.floats(0, 0.99)), st.one_of(st.none(), log_uniform(0.1, 200.0)))
+"""The keys every face law takes: restitution and crushable depth."""
 FACE_LAWS = st.one_of(
-    st.builds(lambda k, g: f"{{ stiffness = {k!r}, limit = {g!r} }}", log_uniform(1.0, 1e9), log_uniform(1.0, 1e9)),
-    st.builds(lambda a, b: f"{{ A = {a!r}, B = {b!r} }}", log_uniform(1.0, 1e6), log_uniform(1.0, 1e6)),
-    st.builds(lambda c, f: f"{{ curve = [[0, 0], [{c!r}, {f!r}], [{2 * c!r}, {2 * f!r}]] }}",
-              log_uniform(0.01, 100.0), log_uniform(1.0, 1e8)))
+    st.builds(lambda k, g, x: f"{{ stiffness = {k!r}, limit = {g!r}{x} }}", log_uniform(1.0, 1e9),
+              log_uniform(1.0, 1e9), FACE_EXTRAS),
+    st.builds(lambda a, b, x: f"{{ A = {a!r}, B = {b!r}{x} }}", log_uniform(1.0, 1e6), log_uniform(1.0, 1e6),
+              FACE_EXTRAS),
+    st.builds(lambda c, f, w, x: f"{{ curve = [[0, 0], [{c!r}, {f!r}], [{2 * c!r}, {2 * f!r}]], per_width = {w}{x} }}",
+              log_uniform(0.01, 100.0), log_uniform(1.0, 1e8), st.sampled_from(["true", "false"]), FACE_EXTRAS))
+NAMES = st.sampled_from(["car", "pole", "v0", "v1", "driver"])
+"""Names of vehicles, occupants and barriers, drawn from few so that some are given twice."""
 TIRE_LAWS = st.one_of(
     st.just('{ law = "none" }'),
     st.builds(lambda k, g: f'{{ law = "report", stiffness = {k!r}, limit = {g!r} }}', st.floats(0, 1e5),
@@ -269,21 +279,26 @@ def scenes(draw):
     si = "SI" in lines[0]
     scale = 0.0254 if si else 1.0
     n = draw(st.integers(1, 3))
+    names = [f"v{k}" if draw(st.integers(0, 4)) else draw(NAMES) for k in range(n)]
     for k in range(n):
         length, width = draw(st.floats(20, 400)), draw(st.floats(10, 150))
-        lines += ["[[vehicle]]", f'name = "v{k}"', f"{'mass' if si else 'weight'} = {draw(log_uniform(1.0, 1e5))!r}",
+        lines += ["[[vehicle]]", f'name = "{names[k]}"', f"{'mass' if si else 'weight'} = {draw(log_uniform(1.0, 1e5))!r}",
                   f"length = {length * scale!r}", f"width = {width * scale!r}",
                   f"position = [{draw(st.floats(-600, 600)) * scale!r}, {draw(st.floats(-600, 600)) * scale!r}]",
                   f"heading = {draw(st.floats(-360, 360))!r}", f"speed = {draw(st.floats(-200, 200))!r}",
                   f"yaw_rate = {draw(st.floats(-3600, 3600))!r}",
                   f"crush.front = {draw(FACE_LAWS)}", f"crush.left = {draw(FACE_LAWS)}",
+                  f"crush.strips = {draw(st.integers(1, 40))}",
                   f"tires = {draw(TIRE_LAWS)}"]
     if draw(st.booleans()):
-        lines += ["[[occupant]]", f'vehicle = "v{draw(st.integers(0, n - 1))}"', "position = [0.0, 0.0]",
-                  f"restraint = {{ stiffness = {draw(log_uniform(1.0, 1e6))!r}, limit = {draw(log_uniform(1.0, 1e6))!r} }}",
-                  f'walls = "{draw(st.sampled_from(["pass", "contact"]))}"']
+        lines += ["[[occupant]]", f'name = "{draw(NAMES)}"', f'vehicle = "{names[draw(st.integers(0, n - 1))]}"',
+                  "position = [0.0, 0.0]",
+                  f"restraint = {{ stiffness = {draw(log_uniform(1.0, 1e6))!r}, limit = {draw(log_uniform(1.0, 1e6))!r}, "
+                  f"damping = {draw(st.floats(0, 100))!r} }}",
+                  f'walls = "{draw(st.sampled_from(["pass", "contact"]))}"',
+                  f"intrusion = {draw(st.sampled_from(['true', 'false']))}"]
     if draw(st.booleans()):
-        lines += ["[[barrier]]", 'kind = "pole"', f"center = [{draw(st.floats(-800, 800)) * scale!r}, 0.0]",
+        lines += ["[[barrier]]", 'kind = "pole"', f'name = "{draw(NAMES)}"', f"center = [{draw(st.floats(-800, 800)) * scale!r}, 0.0]",
                   f"radius = {draw(st.floats(1, 30)) * scale!r}"]
     if draw(st.booleans()):
         lines += ["[contact]", f"friction = {draw(st.floats(0, 2))!r}"]

@@ -153,6 +153,8 @@ def test_a_per_width_curve_reads_its_si_units():
     (_, a), (_, b) = (scene.vehicles[0].faces["front"].values["curve"] for scene in (us, si))
     assert b == pytest.approx(a, rel=1e-12)
 
+ROOM = "compartment = { rear = 6, front = 18, left = 10, right = 10 }\n"
+"""A compartment that fits in CAR around its CG."""
 
 BAD = {
     "unknown top key": ("x = 1\n" + CAR, ["unknown key 'x'", "valid:"]),
@@ -163,6 +165,14 @@ BAD = {
     "huge speed": (CAR.replace("speed = 20", "speed = 1e400"), ["speed"]),
     "no vehicle": ("title = 'empty'\n", ["vehicle"]),
     "same names": (CAR + CAR.replace("[0.0, 0.0]", "[500.0, 0.0]"), ["'a'", "twice"]),
+    "an occupant named as a vehicle": (CAR + "[[occupant]]\nname = 'a'\nvehicle = 'a'\nposition = [0.0, 0.0]\n"
+                                              + ROOM, ["[[occupant]]", "name 'a' is given twice", "a vehicle has it"]),
+    "a pole named as an occupant": (
+        CAR + "[[occupant]]\nname = 'p'\nvehicle = 'a'\nposition = [0.0, 0.0]\n" + ROOM +
+              "[[barrier]]\nkind = 'pole'\nname = 'p'\ncenter = [500.0, 0.0]\nradius = 6\n",
+        ["[[barrier]]", "name 'p' is given twice", "an occupant has it"]),
+    "a barrier's name not a name": (CAR + "[[barrier]]\nkind = 'pole'\nname = 'pole 1'\ncenter = [500.0, 0.0]\n"
+                                          "radius = 6\n", ["[[barrier]] 1", "name = 'pole 1' is not a name"]),
     "overlap at t = 0": (CAR + OTHER.replace("[300.0, 0.0]", "[100.0, 0.0]"), ["'a' and 'b' overlap"]),
     "occupant outside its compartment": (
         CAR + "[[occupant]]\nvehicle = 'a'\nposition = [150.0, 0.0]\n", ["outside vehicle 'a'"]),
@@ -225,3 +235,15 @@ def test_a_scene_that_is_not_a_file_is_refused(capsys, tmp_path):
 def test_the_ends_of_a_stated_range_are_valid(key, value):
     """A range says [-360, 360] deg: 360 itself reads (angles convert exactly, pi/180)."""
     Scene.from_toml("[run]\nstop = 0.01\n" + CAR.replace("speed = 20", f"{key} = {value}"))
+
+
+def test_a_barrier_is_known_by_its_name(capsys, tmp_path):
+    """A named pole is its contact's body and its events' (unnamed, it is "barrier k")."""
+    scene = tmp_path / "scene.toml"
+    scene.write_text(CAR + "[[barrier]]\nkind = 'pole'\nname = 'post'\ncenter = [150.0, 0.0]\nradius = 6\n"
+                           "[[barrier]]\nkind = 'pole'\ncenter = [150.0, 300.0]\nradius = 6\n")
+    out = tmp_path / "o.json"
+    assert cli(capsys, "sandbox", scene, "--quiet", "--json", out)[0] == 0
+    summary = json.loads(out.read_text())
+    assert [c["bodies"] for c in summary["contacts"]] == [["a", "post"]]
+    assert [e["bodies"] for e in summary["events"] if e["code"] == "contact"] == [["a", "post"]]
