@@ -40,7 +40,9 @@ vehicle.car.position.x, occupant.driver.restraint.stiffness, barrier.1.radius
 --keep-invalid it becomes an invalid run); a run that breaks a rule between
 fields (a time step too coarse for the stiffnesses, two cars placed
 overlapping) is run as invalid: its CSV row says why, its outputs are empty.
-A study has at most 10 million runs.
+A study has at most 10 million runs.  A scene sweep times its second run and
+stops, in one line with the estimate, if the whole would take over an hour
+(--yes runs it anyway).
 """
 PARSER = {"description": DESCRIPTION, "formatter_class": argparse.RawDescriptionHelpFormatter,
           "epilog": "outputs of a deck (CSV columns and --plot keys): " + ", ".join(SUMMARY_KEYS)
@@ -48,7 +50,7 @@ PARSER = {"description": DESCRIPTION, "formatter_class": argparse.RawDescription
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    from sandbox.study.sweep import BATCH
+    from sandbox.study.sweep import BATCH, MAX_SWEEP_SECONDS
 
     p.add_argument("deck", nargs="?", metavar="DECK|SCENE",
                    help="deck file (TOML or CTDVF1) or sandbox scene (TOML); default Appendix A")
@@ -65,6 +67,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    "default occupant_first_peak_lateral_g, struck_max_pen_in)")
     p.add_argument("--scheduler", metavar="WHERE", help="run the batches on Dask: local:N (a local "
                    "cluster of N worker processes) or a scheduler address (tcp://host:8786)")
+    p.add_argument("--yes", action="store_true",
+                   help="run a sweep of scenes even where its first run says the whole takes over "
+                        f"{MAX_SWEEP_SECONDS / 3600:g} h")
     p.add_argument("--batch", type=int, default=BATCH, metavar="N",
                    help=f"runs per batch or Dask task at most (default {BATCH})")
     add_outputs(p, {"csv": "write one row per run: inputs, status, outputs",
@@ -132,7 +137,7 @@ def run(args) -> int:
         sweep.require_pyarrow()
     start = time.perf_counter()
     result = sweep.run(study, varied, batch=args.batch, scheduler=args.scheduler,
-                       progress=sweep.terminal_progress())
+                       progress=sweep.terminal_progress(), limit_s=None if args.yes else sweep.MAX_SWEEP_SECONDS)
     seconds = time.perf_counter() - start
     if result.invalid:
         first = next(iter(result.invalid.items()))

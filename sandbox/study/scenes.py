@@ -76,6 +76,7 @@ class SceneStudy:
     """A base scene whose numbers vary by dotted key (`sandbox.study.sweep.Study`)."""
 
     base: Scene
+    serial = True
 
     @property
     def title(self) -> str:

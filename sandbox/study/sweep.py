@@ -19,6 +19,7 @@ import re
 import signal
 import sys
 import threading
+import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Protocol
@@ -41,6 +42,9 @@ MAX_RUNS = 10_000_000
 memory and its CSV 2.5 GB."""
 MAX_SCENARIO_STEPS = 1e10
 """The most integration steps of all runs together (about 20 minutes on 2 cores)."""
+MAX_SWEEP_SECONDS = 3600.0
+"""The longest a study that runs its cases one at a time (sandbox scenes) may be estimated
+to take [s], unless told to go on (``--yes``): the estimate times its first run."""
 
 
 @dataclass(frozen=True)
@@ -178,6 +182,8 @@ class Study(Protocol):
     steps: int
     """Integration steps of the base case."""
     title: str
+    serial: bool
+    """Whether its runs go one at a time (a run's time then tells the study's)."""
 
     def resolve(self, key: str) -> str: ...
     def check_bounds(self, name: str, a: float, b: float, spec: str) -> None: ...
@@ -194,6 +200,7 @@ class SideStudy:
     mode: str = DEFAULT_MODE
     keys = SUMMARY_KEYS
     title = "side impact"
+    serial = False
 
     @property
     def steps(self) -> int:
@@ -256,26 +263,61 @@ class SweepResult:
 
 
 def run(base: Deck | Study, varied: dict[str, np.ndarray], *, mode: str = DEFAULT_MODE, batch: int = BATCH,
-        scheduler: str | None = None, progress: Callable[[int, int], None] | None = None) -> SweepResult:
+        scheduler: str | None = None, progress: Callable[[int, int], None] | None = None,
+        limit_s: float | None = None) -> SweepResult:
     """Run a study: `base` (a side-impact deck run in `mode`, or any `Study`) with the `varied`
     inputs (name -> one value per run), in batches of at most `batch` runs, in process or on
-    the Dask `scheduler` (``local:N`` or an address)."""
+    the Dask `scheduler` (``local:N`` or an address).  A serial study estimated from its first
+    run to take longer than `limit_s` [s] is refused (`DeckError`) before the rest run."""
     study = SideStudy(base, mode) if isinstance(base, Deck) else base
     n = len(next(iter(varied.values())))
     invalid = study.invalid(varied)
     ok = np.setdiff1d(np.arange(n), np.fromiter(invalid, dtype=int, count=len(invalid)))
     outputs = {key: np.full(n, np.nan) for key in study.keys}
-    runner = _dask_runner(scheduler) if scheduler else _in_process
     done = len(invalid)
-    for idx, out in runner(study, varied, ok, batch):
+
+    def keep(idx, out):
+        nonlocal done
         for key in study.keys:
             outputs[key][idx] = out[key]
         done += len(idx)
         if progress:
             progress(done, n)
+
+    if limit_s is not None and study.serial and len(ok) > 2:
+        first = _in_process(study, varied, ok[:2], 1)
+        keep(*next(first))
+        start = time.perf_counter()  # the second run, warm, is timed
+        keep(*next(first))
+        _check_estimate(time.perf_counter() - start, len(ok), _workers(scheduler), limit_s)
+        ok = ok[2:]
+    runner = _dask_runner(scheduler) if scheduler else _in_process
+    for idx, out in runner(study, varied, ok, batch):
+        keep(idx, out)
     if progress and not len(ok):
         progress(n, n)
     return SweepResult(dict(varied), outputs, invalid)
+
+
+def _workers(scheduler: str | None) -> int:
+    """Processes the runs share: 1 in process or on a cluster of unknown size, N on local:N."""
+    text = (scheduler or "").partition("local:")[2].strip()
+    return int(text) if text.isdigit() and int(text) > 0 else 1
+
+
+def _check_estimate(first_s: float, runs: int, workers: int, limit_s: float) -> None:
+    estimate = first_s * runs / workers
+    if estimate > limit_s:
+        raise DeckError(f"the sweep's {runs} runs take about {_duration(estimate)} ({num(round(first_s, 3))} s "
+                        f"a run, timed on the second, {workers} worker{'s' * (workers > 1)}); valid: an estimate of at most "
+                        f"{_duration(limit_s)}: fewer runs or a shorter stop, or --yes to run it anyway")
+
+
+def _duration(seconds: float) -> str:
+    for unit, size in (("days", 86400.0), ("h", 3600.0), ("min", 60.0)):
+        if seconds >= size:
+            return f"{seconds / size:.3g} {unit}"
+    return f"{seconds:.3g} s"
 
 
 def _run_values(study: Study, varied: dict[str, np.ndarray]) -> dict[str, np.ndarray]:

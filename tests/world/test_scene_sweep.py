@@ -89,3 +89,23 @@ position = [400.0, 0.0]
 ])
 def test_bad_scene_sweeps_are_refused(capsys, braking_file, args, words):
     refused(capsys, "sweep", braking_file, "--quiet", *args, words=words)
+
+
+def test_a_scene_sweep_too_long_is_refused_with_its_estimate(capsys, braking_file, monkeypatch):
+    """The estimate times the second run: with a limit below one run's time any sweep of more
+    than two runs is refused in one line, before the rest run and before anything is written;
+    --yes runs it whole, and the estimate's runs are kept in the result (rows 1 and 2)."""
+    monkeypatch.setattr(sweep, "MAX_SWEEP_SECONDS", 1e-6)
+    out = braking_file.parent / "s.csv"
+    args = ("sweep", braking_file, "--grid", "vehicle.car.speed=20:40:5", "--quiet", "--csv", out)
+    refused(capsys, *args, words=["the sweep's 5 runs take about", "s a run", "1 worker", "--yes"])
+    assert not out.exists()
+    assert cli(capsys, *args, "--yes")[0] == 0
+    rows = list(csv.DictReader(out.open()))
+    assert [float(r["car.rest_x_in"]) for r in rows] == pytest.approx(
+        [stopping_distance(v, 0.8) for v in (20, 25, 30, 35, 40)], rel=3e-3)
+    study = SceneStudy(Scene.from_toml(BRAKING))
+    with pytest.raises(sweep.DeckError, match="3 runs take about"):
+        sweep.run(study, sweep.grid_runs([sweep.parse_grid("vehicle.car.speed=20:30:5", study)]), limit_s=1e-6)
+    assert len(sweep.run(study, sweep.grid_runs([sweep.parse_grid("vehicle.car.speed=20,30", study)]),
+                         limit_s=1e-6)) == 2  # two runs: nothing to estimate
