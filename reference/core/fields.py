@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from reference.core.errors import InputError
+from reference.core.errors import DeckError, InputError
 
 
 @dataclass(frozen=True)
@@ -75,6 +75,22 @@ def shown(value: object, width: int = 24) -> str:
     """
     text = repr(value)
     return text if len(text) <= width else f"{text[:width - 4]}...{text[-1]} ({len(text)} characters)"
+
+
+MAX_TEXT = 200
+"""The longest title or other free text an input may give [characters]: it heads the
+printouts, plots and animations."""
+
+
+def text_value(value: object, key: str) -> str:
+    """A free-text input (a title, the units' note) checked: a string of at most
+    `MAX_TEXT` characters on one line; else a `DeckError` naming `key`."""
+    if not isinstance(value, str):
+        raise DeckError(f"{key} = {shown(value)} is not a string")
+    if len(value) > MAX_TEXT or "\n" in value or "\r" in value:
+        raise DeckError(f"{key} = {shown(value)} is {len(value)} characters, {len(value.splitlines())} line(s); "
+                        f"valid: one line of at most {MAX_TEXT} characters")
+    return value
 
 
 def spelled_nonfinite(text: str) -> bool:

@@ -218,6 +218,7 @@ class FrameResult(RunResult):
             crush = {"crush_curve_lb_in": {"deflection": list(curve.deflection), "force": list(curve.force),
                                            "stiffness_lb_per_in": k, "limit_lb": g}}
         return {
+            "title": self.frame.title,
             "units": self.frame.units,
             "first_hinge_load_factor": self.first_hinge_load_factor,
             "collapse_load_factor": self.collapse_load_factor,

@@ -26,7 +26,7 @@ import math
 from dataclasses import dataclass, field, replace
 from typing import Mapping
 
-from reference.core import DeckError, parse_toml
+from reference.core import DeckError, parse_toml, text_value
 from reference.units import force_length_scales
 
 DOFS = ("x", "y", "rz")
@@ -123,11 +123,11 @@ class Frame:
         if not isinstance(control, Mapping) or set(control) != {"node", "dof"}:
             raise DeckError(f"{source}: [control] needs node and dof (one of {', '.join(DOFS)})")
         control = _entry(control, source, "control", ("node", "dof"), ())
-        for key in ("units", "title"):
-            if not isinstance(data.get(key, ""), str):
-                raise DeckError(f"{source}: {key} = {data[key]!r} is not a string")
-        return cls(nodes, members, supports, loads, (control["node"], control["dof"]),
-                   units=data.get("units", ""), title=data.get("title", ""))
+        try:
+            units, title = (text_value(data.get(key, ""), key) for key in ("units", "title"))
+        except DeckError as exc:
+            raise DeckError(f"{source}: {exc}") from None
+        return cls(nodes, members, supports, loads, (control["node"], control["dof"]), units=units, title=title)
 
     def to_toml(self) -> str:
         """The frame as TOML in the schema of `from_toml`."""

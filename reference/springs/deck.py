@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from reference.core import DeckError, num, parse_toml, shown
+from reference.core import DeckError, num, parse_toml, shown, text_value
 
 
 class StepWarning(UserWarning):
@@ -261,10 +261,10 @@ class SpringDeck:
 
 
 def _text(data: Mapping, key: str, source: str) -> str:
-    value = data.get(key, "")
-    if not isinstance(value, str):
-        raise DeckError(f"{source}: {key} = {shown(value)} is not a string")
-    return value
+    try:
+        return text_value(data.get(key, ""), key)
+    except DeckError as exc:
+        raise DeckError(f"{source}: {exc}") from None
 
 
 def _values_per_line(values: Sequence[tuple[float, int]]) -> list[tuple[int, int]]:

@@ -14,7 +14,7 @@ import importlib
 import sys
 import warnings
 
-from sandbox.cli.common import EXIT_INPUT, EXIT_INTERRUPTED, Parser
+from sandbox.cli.common import EXIT_INPUT, EXIT_INTERRUPTED, Parser, brief, warner
 
 COMMANDS = {
     "side": "side impact (Part III, Appendix A by default)",
@@ -55,12 +55,12 @@ def main(argv: list[str] | None = None) -> int:
         args.parser.error(f"unrecognized arguments: {' '.join(extra)}")
     from reference.core import InputError
 
-    warnings.showwarning = lambda message, category, *_, **__: sys.stderr.write(
-        f"crash-sandbox {args.command}: warning: {message}\n")
+    warn = warner(args.command)
+    warnings.showwarning = lambda message, category, *_, **__: warn(message)
     try:
         return args.run(args)
     except InputError as exc:
-        sys.stderr.write(f"crash-sandbox {args.command}: error: {exc}\n")
+        sys.stderr.write(f"crash-sandbox {args.command}: error: {brief(str(exc))}\n")
         return EXIT_INPUT
     except KeyboardInterrupt:
         sys.stderr.write(f"crash-sandbox {args.command}: interrupted; nothing was written\n")

@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import functools
 import math
+import re
 import sys
 from collections.abc import Callable, Iterable, Sequence
 
@@ -30,11 +31,34 @@ WARN_STEPS = 100_000
 """Above this many steps a run says on stderr that it will take a while."""
 
 
+LONG_WORD = 120
+"""The longest word a message echoes whole [characters]: a longer one (a value typed or
+pasted at length) is shown by its start, its end and its length."""
+LONG_MESSAGE = 2000
+"""The longest message printed whole [characters]."""
+
+
+def brief(message: str) -> str:
+    """`message` with every word over `LONG_WORD` characters shortened, and the whole
+    shortened in its middle beyond `LONG_MESSAGE`.
+
+    >>> message = brief("name = " + "x" * 100000 + " is not a name")
+    >>> len(message), message[-40:]
+    (136, 'x...xx (100000 characters) is not a name')
+    """
+    message = re.sub(rf"\S{{{LONG_WORD + 1},}}", lambda m: f"{m[0][:LONG_WORD - 30]}...{m[0][-2:]} ({len(m[0])} "
+                     "characters)", message)
+    if len(message) > LONG_MESSAGE:
+        half = LONG_MESSAGE // 2
+        message = f"{message[:half]} ... {message[-half:]} ({len(message)} characters)"
+    return message
+
+
 class Parser(argparse.ArgumentParser):
     """argparse with one-line errors: ``crash-sandbox side: error: ...``, exit 2."""
 
     def error(self, message: str):
-        self.exit(EXIT_INPUT, f"{self.prog}: error: {message}\n")
+        self.exit(EXIT_INPUT, f"{self.prog}: error: {brief(message)}\n")
 
 
 OUTPUT_FLAGS = {
@@ -206,7 +230,7 @@ def warner(command: str) -> Callable[[str], None]:
 
 
 def _warn(command: str, message: str) -> None:
-    sys.stderr.write(f"crash-sandbox {command}: warning: {message}\n")
+    sys.stderr.write(f"crash-sandbox {command}: warning: {brief(str(message))}\n")
 
 
 def check_steps(steps: int, *, dt: float, stop: float, names: tuple[str, str], unit: str = "s",

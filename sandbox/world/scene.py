@@ -90,7 +90,7 @@ from pathlib import Path
 import numpy as np
 
 from reference import units
-from reference.core import Field, InputError, num, parse_toml, shown
+from reference.core import DeckError, Field, InputError, num, parse_toml, shown, text_value
 from reference.units import scene_factor, scene_unit
 from reference.world.crush import stiffest_response
 from reference.world.registry import FACE_LAWS, RESTRAINT_LAWS, TANGENTIAL_LAWS, TIRE_LAWS, Law, Param
@@ -365,9 +365,10 @@ class _Reader:
     # -- the parts ------------------------------------------------------------------
     def scene(self, data: dict) -> Scene:
         self.table(data, "", ("title", "units", "run", "vehicle", "occupant", "barrier", "contact"), ("vehicle",))
-        title = data.get("title", "")
-        if not isinstance(title, str):
-            self.fail("", f"title = {shown(title)} is not a string")
+        try:
+            title = text_value(data.get("title", ""), "title")
+        except DeckError as exc:
+            self.fail("", str(exc))
         self.system = self.choice(data, "units", "", UNIT_SYSTEMS, "US")
         run = self.table(data.get("run", {}), "[run]", ("dt", "stop", "print_period"))
         dt, stop, print_period = (self.number(run, name, "[run]", "time", 0.0, RUN_LIMITS[name], default=default)
@@ -418,7 +419,7 @@ class _Reader:
                    "crush", "tires")
         where = f"[[vehicle]] {k}"
         if isinstance(data.get("name"), str):
-            where = f"vehicle {data['name']!r}"
+            where = f"vehicle {shown(data['name'], 44)}"
         self.table(data, where, allowed, ("name", mass_key, "length", "width", "position"))
         name = self.name(data, "name", where)
         mass = self.number(data, mass_key, where, "mass", 1e-3 / units.G, 1e6 / units.G, lo_open=False)
@@ -546,7 +547,7 @@ class _Reader:
 
     def occupant(self, data: dict, k: int, vehicles: tuple[Vehicle, ...]) -> Occupant:
         mass_key = "weight" if self.system == "US" else "mass"
-        where = f"occupant {data['name']!r}" if isinstance(data.get("name"), str) else f"[[occupant]] {k}"
+        where = f"occupant {shown(data['name'], 44)}" if isinstance(data.get("name"), str) else f"[[occupant]] {k}"
         self.table(data, where, ("name", "vehicle", mass_key, "position", "restraint", "compartment", "walls",
                                  "restitution", "friction", "radius", "coupled", "intrusion"), ("vehicle", "position"))
         name = self.name(data, "name", where, "occupant")

@@ -496,6 +496,42 @@ def test_a_5000_digit_value_is_shown_as_given(capsys, tmp_path):
     refused(capsys, "side", deck, words=["400 characters", "too large for a number"])
 
 
+LONG = "a" * 100_000
+
+
+@pytest.mark.parametrize("part, args", [
+    ("scene", ("sandbox", "{file}")), ("deck", ("side", "--set", LONG + "=3")), ("argument", ("study", LONG)),
+    ("frame", ("frame", "{file}")), ("springs", ("springs", "{file}"))])
+def test_a_long_value_is_shortened_in_the_message(capsys, tmp_path, part, args):
+    """A 100,000-character name or key is named by its start and its length, once: the
+    message stays one short line (it was 100,167 characters, the name echoed twice)."""
+    file = tmp_path / "in.toml"
+    file.write_text({"scene": f'[[vehicle]]\nname = "{LONG}"\nweight = 3000\nlength = 190\nwidth = 70\n'
+                              "position = [0.0, 0.0]\n",
+                     "frame": f"{LONG} = 1\n" + MINIMAL_FRAME,
+                     "springs": f'title = "t"\n{LONG} = 1\n'}.get(part, ""))
+    err = refused(capsys, *(a.format(file=file) for a in args), words=["100"])
+    assert len(err) < 400 and "aaaa" in err, err
+
+
+SCENE_CAR = '[[vehicle]]\nname = "car"\nweight = 3000\nlength = 190\nwidth = 70\nposition = [0.0, 0.0]\n'
+
+
+@pytest.mark.parametrize("command, body", [("sandbox", SCENE_CAR), ("frame", MINIMAL_FRAME),
+                                           ("springs", "".join(line for line in PROBLEM_1.read_text().splitlines(True)
+                                                                       if not line.startswith("title")))])
+def test_a_title_is_one_line_of_at_most_200_characters(capsys, tmp_path, command, body):
+    """A 1,000,000-character title made --png run for minutes; 200 characters are kept."""
+    file = tmp_path / "in.toml"
+    for title, words in (("t" * 1_000_000, ["title = 'ttt", "1000000 characters", "at most 200"]),
+                         ("first\\nsecond", ["2 line(s)", "one line"])):
+        file.write_text(f'title = "{title}"\n' + body)
+        refused(capsys, command, file, "--quiet", "--json", tmp_path / "o.json", words=words)
+    file.write_text(f'title = "{"t" * 200}"\n' + body)
+    assert cli(capsys, command, file, "--quiet", "--json", tmp_path / "o.json")[0] == 0
+    assert f'"{"t" * 200}"' in (tmp_path / "o.json").read_text()
+
+
 def test_a_subcommand_error_names_the_subcommand(capsys):
     refused(capsys, "study", "table-iii-3", "--cases", "I", words=["crash-sandbox study: error:",
                                                                   "unrecognized arguments: --cases I"])
