@@ -399,6 +399,9 @@ class _Reader:
         value = data.get(key, [])
         if not isinstance(value, list) or not all(isinstance(v, dict) for v in value):
             self.fail("", f"{key} must be an array of tables [[{key}]]")
+        if len(value) > MAX_PARTS:
+            self.fail("", f"{len(value)} [[{key}]] tables; valid: at most {MAX_PARTS} (every pair is a possible "
+                          "contact, checked each step)")
         return value
 
     def unique(self, named: list[tuple[str, str]]) -> None:
@@ -706,6 +709,9 @@ class _Reader:
 
 
 TOUCH_AREA = 1e-6
+MAX_PARTS = 100
+"""The most vehicles, occupants or barriers a scene may have, each: the contacts are
+looked for pair by pair (100 vehicles are 4950 pairs)."""
 """An overlap at t = 0 up to this area [in^2] is bodies placed touching, not overlapping
 (the round-off of a heading of -90 deg puts a face 1e-14 in into another)."""
 WALL_THICKNESS = 1e4

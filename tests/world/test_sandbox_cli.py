@@ -164,6 +164,9 @@ BAD = {
     "negative length": (CAR.replace("length = 190", "length = -190"), ["length", "in", "valid range"]),
     "huge speed": (CAR.replace("speed = 20", "speed = 1e400"), ["speed"]),
     "no vehicle": ("title = 'empty'\n", ["vehicle"]),
+    "10,000 vehicles": (CAR * 10_000, ["10000 [[vehicle]] tables", "at most 100"]),
+    "101 poles": (CAR + "[[barrier]]\nkind = 'pole'\ncenter = [500.0, 0.0]\nradius = 6\n" * 101,
+                  ["101 [[barrier]] tables", "at most 100"]),
     "same names": (CAR + CAR.replace("[0.0, 0.0]", "[500.0, 0.0]"), ["'a'", "twice"]),
     "an occupant named as a vehicle": (CAR + "[[occupant]]\nname = 'a'\nvehicle = 'a'\nposition = [0.0, 0.0]\n"
                                               + ROOM, ["[[occupant]]", "name 'a' is given twice", "a vehicle has it"]),
