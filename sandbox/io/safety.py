@@ -51,8 +51,8 @@ _SIGNATURES: dict[str, Callable[[bytes], bool]] = {
     "png": lambda head: head.startswith(b"\x89PNG\r\n\x1a\n"),
     "parquet": lambda head: head.startswith(b"PAR1"),
     "json": lambda head: re.match(rb'\s*\{\s*"' + FORMAT_TAG.encode() + rb'"\s*:', head) is not None,
-    "csv": lambda head: re.match(rb"(time_s|run|case|control_deflection)(,[A-Za-z0-9_]+)+\r?\n",
-                                 head) is not None,
+    "csv": lambda head: re.match(rb"(time_s|run|case|control_deflection)(,[A-Za-z0-9_.-]+)+\r?\n",
+                                 head) is not None,  # columns: names (letters, digits, _ -) and dotted keys
     "crush": lambda head: head.startswith(b"[crush]\n"),
     "scene": lambda head: head.startswith(SCENE_HEADER.encode()),
     "text": lambda head: re.match(rb"(VEHICLE COLLISION SIMULATION|MODE \S+  METHOD |DELTA T= )",

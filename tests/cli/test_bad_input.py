@@ -244,6 +244,20 @@ def test_only_the_formats_this_program_writes_are_replaced(capsys, tmp_path):
     refused(capsys, "side", "--quiet", "--csv", other, words=["refusing to overwrite"])
 
 
+@pytest.mark.parametrize("args", [
+    ("sweep", SCENES / "pole_side.toml", "--grid", "vehicle.car.speed=20,25"),
+    ("sandbox", "{scene}", "--stop", "0.01")])
+def test_every_table_this_program_writes_can_be_rewritten(capsys, tmp_path, args):
+    """A scene sweep's columns are dotted keys, a sandbox CSV's carry names with '-': the
+    kind check refused both as "content crash-sandbox did not write"."""
+    scene = tmp_path / "s.toml"
+    scene.write_text(SCENE_CAR.replace('"car"', '"car-1"'))
+    out = tmp_path / "o.csv"
+    for _ in range(2):
+        code, _, err = cli(capsys, *(str(a).format(scene=scene) for a in args), "--quiet", "--csv", out)
+        assert code == 0, err
+
+
 def test_study_checks_everything_before_making_the_figures_folder(capsys, tmp_path):
     figures = tmp_path / "figs"
     refused(capsys, "study", "table-iii-3", "--quiet", "--figures", figures, "--csv",
