@@ -546,6 +546,18 @@ def test_a_title_is_one_line_of_at_most_200_characters(capsys, tmp_path, command
     assert f'"{"t" * 200}"' in (tmp_path / "o.json").read_text()
 
 
+@pytest.mark.parametrize("command", [("side",), ("springs",), ("frame",), ("sandbox",), ("sweep", "--grid", "9=300"),
+                                     ("fit", "side", "--param", "9=300:3000", "--target",
+                                      "occupant_max_excursion_in=2")])
+@pytest.mark.parametrize("text", ["", "# only a comment\n\n"])
+def test_an_empty_input_is_refused_by_every_program(capsys, tmp_path, command, text):
+    """An empty deck file ran Appendix A without a word."""
+    deck = tmp_path / "empty.toml"
+    deck.write_text(text)
+    place = 2 if command[0] == "fit" else 1
+    refused(capsys, *command[:place], deck, *command[place:], "--quiet", words=["empty.toml", "holds no key"])
+
+
 def test_a_subcommand_error_names_the_subcommand(capsys):
     refused(capsys, "study", "table-iii-3", "--cases", "I", words=["crash-sandbox study: error:",
                                                                   "unrecognized arguments: --cases I"])
