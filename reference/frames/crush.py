@@ -22,12 +22,13 @@ References
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from reference import units as unit_conversion
-from reference.core import DeckError, parse_toml
+from reference.core import DeckError, num, parse_toml, shown
 from reference.frames.analysis import FrameResult
 from reference.springs.deck import NetworkSpring
 
@@ -41,11 +42,23 @@ class CrushCurve:
     source: str = ""
 
     def __post_init__(self) -> None:
-        d, f = np.asarray(self.deflection, float), np.asarray(self.force, float)
+        where = f"{self.source}: " if self.source else ""
+        for name, values in (("deflection", self.deflection), ("force", self.force)):
+            for k, value in enumerate(values, start=1):
+                if isinstance(value, bool) or not isinstance(value, (int, float)) or math.isnan(value):
+                    raise DeckError(f"{where}point {k}: {name} = {shown(value)} is not a number")
+                if not math.isfinite(value):
+                    raise DeckError(f"{where}point {k}: {name} = {value} is not finite")
+        d, f = self.deflection, self.force
         if len(d) < 2 or len(d) != len(f) or d[0] != 0 or f[0] != 0:
-            raise DeckError("a crush curve needs two or more points, starting at (0, 0)")
-        if not (np.isfinite(d).all() and np.isfinite(f).all()) or (np.diff(d) <= 0).any() or (f < 0).any():
-            raise DeckError("a crush curve's deflections must increase and its forces be >= 0")
+            raise DeckError(f"{where}a crush curve needs two or more points, as many deflections as forces "
+                            f"({len(d)} and {len(f)} given), starting at (0, 0)")
+        for k in range(1, len(d)):
+            if d[k] <= d[k - 1]:
+                raise DeckError(f"{where}point {k + 1}: deflection = {num(d[k])} in does not increase (point {k}: "
+                                f"{num(d[k - 1])} in); valid: deflections increasing from point to point")
+            if f[k] < 0:
+                raise DeckError(f"{where}point {k + 1}: force = {num(f[k])} lb is negative; valid: >= 0 lb")
 
     @classmethod
     def from_result(cls, result: FrameResult, plateau: float = 2.0) -> CrushCurve:
@@ -99,7 +112,10 @@ class CrushCurve:
     @classmethod
     def from_toml(cls, text: str, source: str = "crush curve") -> CrushCurve:
         data = parse_toml(text, source).get("crush")
-        if not isinstance(data, dict) or data.get("units") != "lb-in":
-            raise DeckError(f"{source}: needs a [crush] table with units = \"lb-in\", deflection and force")
-        return cls(tuple(data["deflection"]), tuple(data["force"]), source=str(data.get("source", "")))
+        if (not isinstance(data, dict) or data.get("units") != "lb-in"
+                or not all(isinstance(data.get(k), list) for k in ("deflection", "force"))):
+            raise DeckError(f"{source}: needs a [crush] table with units = \"lb-in\" and the arrays deflection "
+                            "and force")
+        curve = cls(tuple(data["deflection"]), tuple(data["force"]), source=source)
+        return cls(curve.deflection, curve.force, source=str(data.get("source", "")))
 

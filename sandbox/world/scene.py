@@ -539,7 +539,10 @@ class _Reader:
         from sandbox.io.load import read_text
 
         path = self.folder / name
-        curve = CrushCurve.from_toml(read_text(path, "crush-curve file"), source=str(path))
+        try:
+            curve = CrushCurve.from_toml(read_text(path, "crush-curve file"), source=str(path))
+        except InputError as exc:
+            self.fail(where, f"curve = {shown(name, 60)}: {exc}")
         return self.checked_curve(list(zip(curve.deflection, curve.force)), f"{where} ({path})")
 
     def tires(self, data, where: str) -> Tires:

@@ -250,3 +250,22 @@ def test_a_barrier_is_known_by_its_name(capsys, tmp_path):
     summary = json.loads(out.read_text())
     assert [c["bodies"] for c in summary["contacts"]] == [["a", "post"]]
     assert [e["bodies"] for e in summary["events"] if e["code"] == "contact"] == [["a", "post"]]
+
+
+@pytest.mark.parametrize("arrays, words", [
+    ("deflection = [0, 1, 0.5]\nforce = [0, 10, 20]", ["point 3: deflection = 0.5 in does not increase",
+                                                       "point 2: 1 in"]),
+    ("deflection = [0, 1, nan]\nforce = [0, 10, 20]", ["point 3: deflection = nan is not a number"]),
+    ("deflection = [0, 1, 2]\nforce = [0, 10, -5]", ["point 3: force = -5 lb is negative", ">= 0 lb"]),
+    ("deflection = [0, 1, 'x']\nforce = [0, 10, 5]", ["point 3: deflection = 'x' is not a number"]),
+    ("deflection = [0, 1, 2]\nforce = [0, 10, inf]", ["point 3: force = inf is not finite"]),
+    ("force = [0, 10, 5]", ["the arrays deflection and force"]),
+    ("deflection = [0, 1]\nforce = [0, 10, 5]", ["2 and 3 given"])])
+def test_a_bad_crush_curve_file_is_named_with_its_point(capsys, tmp_path, arrays, words):
+    """The message names the scene, the vehicle, the face, the file, the point and its value
+    (it said only "a crush curve's deflections must increase and its forces be >= 0", a NaN
+    included; a missing array was a KeyError traceback)."""
+    (tmp_path / "c.toml").write_text(f'[crush]\nunits = "lb-in"\n{arrays}\n')
+    scene = tmp_path / "s.toml"
+    scene.write_text(CAR + "crush.front = { curve = 'c.toml' }\n")
+    refused(capsys, "sandbox", scene, "--quiet", words=[str(scene), "vehicle 'a' crush.front", "c.toml", *words])
