@@ -389,7 +389,9 @@ def _dask_runner(scheduler: str):
 def _workers_ignore_ctrl_c():
     """Start worker processes with Ctrl-C ignored (they inherit it): on a terminal Ctrl-C
     reaches the whole process group, and only this process should answer it, with one
-    line, closing the cluster; the workers would each print a traceback."""
+    line, closing the cluster; the workers would each print a traceback.  A Ctrl-C while
+    the local cluster starts (a few seconds) is therefore lost: the next one is answered.
+    (Blocking it instead keeps it pending, but the workers then take it.)"""
     if threading.current_thread() is not threading.main_thread():
         yield
         return

@@ -477,13 +477,25 @@ def test_interrupt_gives_one_line_and_leaves_nothing(tmp_path):
     assert "Traceback" not in err and files(tmp_path) == []
 
 
+def _wait_for_a_worker(pid: int, timeout: float = 60.0) -> None:
+    """Until the process `pid` has a Dask worker process (multiprocessing's spawn_main)."""
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        children = subprocess.run(["pgrep", "-f", "-P", str(pid), "spawn_main"], capture_output=True, text=True)
+        if children.stdout.strip():
+            return
+        time.sleep(0.2)
+    raise AssertionError(f"no Dask worker started in {timeout} s")
+
+
 def test_interrupt_of_a_dask_sweep(tmp_path):
     pytest.importorskip("dask.distributed")
     out = tmp_path / "sweep.csv"
     proc = subprocess.Popen([sys.executable, "-m", "sandbox.cli", "sweep", "--quiet", "--sample",
                              "9=uniform(300,4800)", "-n", "3000000", "--scheduler", "local:1", "--csv", str(out)],
                             stderr=subprocess.PIPE, text=True, cwd=ROOT, start_new_session=True)
-    time.sleep(8)
+    _wait_for_a_worker(proc.pid)
+    time.sleep(4)  # the worker registers: Ctrl-C is ignored while the local cluster starts
     os.killpg(proc.pid, signal.SIGINT)
     err = proc.communicate(timeout=120)[1]
     assert proc.returncode == 130
