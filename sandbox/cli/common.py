@@ -200,10 +200,13 @@ def size(text: str, option: str) -> tuple[int, int]:
     return int(width), int(height)
 
 
-def deck_changes(args, timing: Sequence[tuple[str, str]] = ()) -> dict[str, str]:
-    """--set KEY=VALUE items and the timing flags (flag attribute, deck name), by deck name.
-    The same field given twice -- by line and by name, or by --set and a flag -- is refused,
-    naming both."""
+def changed_deck(deck, args, timing: Sequence[tuple[str, str]] = ()):
+    """`deck` with the --set KEY=VALUE items and the timing flags (flag attribute, deck name)
+    of the command line.  The same field given twice -- by line and by name, or by --set and
+    a flag -- is refused, naming both; a value that is refused names the setting that gave
+    it (a rule between fields, every setting given)."""
+    from reference.side_impact.fields import FIELDS, INDEX
+
     changes: dict[str, str] = {}
     given: dict[str, str] = {}
     items = [("--set", item) for item in getattr(args, "set", [])]
@@ -221,7 +224,16 @@ def deck_changes(args, timing: Sequence[tuple[str, str]] = ()) -> dict[str, str]
             raise InputError(f"{given[name]} and {spelled} both set {name}; give it once")
         given[name] = spelled
         changes[name] = value.strip()
-    return changes
+        try:
+            FIELDS[INDEX[name]].check(changes[name])
+        except InputError as exc:
+            raise InputError(f"{spelled}: {exc}") from None
+    try:
+        return deck.with_changes(changes)
+    except InputError as exc:
+        if not given:
+            raise
+        raise InputError(f"{', '.join(given.values())}: {exc}") from None
 
 
 def warner(command: str) -> Callable[[str], None]:

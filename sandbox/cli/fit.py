@@ -15,7 +15,7 @@ from sandbox.cli.common import (
     add_outputs,
     check_steps,
     checked,
-    deck_changes,
+    changed_deck,
     printout_wanted,
 )
 from sandbox.io.safety import FORMAT_TAG, InputError, write_outputs
@@ -82,7 +82,7 @@ def run(args) -> int:
     if args.program == "side":
         from sandbox.io.load import load_side_input
 
-        deck = (load_side_input(args.deck)[0] if args.deck else APPENDIX_A).with_changes(deck_changes(args))
+        deck = changed_deck(load_side_input(args.deck)[0] if args.deck else APPENDIX_A, args)
         check_steps(int(step_counts(deck.as_array())[0][0]), dt=deck.calc_period, stop=deck.stop_time,
                     names=("calc_period", "stop_time"))
         out, _ = checked(args, ("json",), inputs=[args.deck, *histories])

@@ -62,10 +62,9 @@ def load(args):
     from sandbox.world.scene import RUN_LIMITS
 
     scene = load_scene(args.scene)
-    run = {name: number(getattr(args, attr), flag, "s", f"(0, {RUN_LIMITS[name]:g}]") for attr, flag, name in (
-        ("dt", "--dt", "dt"), ("stop", "--stop", "stop"), ("print_period", "--print-period", "print_period"))
-        if getattr(args, attr) is not None}
-    return scene.with_run(**run) if run else scene
+    given = [(name, f"--{name.replace('_', '-')}") for name in RUN_LIMITS if getattr(args, name) is not None]
+    run = {name: number(getattr(args, name), flag, "s", f"(0, {RUN_LIMITS[name]:g}]") for name, flag in given}
+    return scene.with_run(**run, flags=dict(given)) if run else scene
 
 
 warn = warner("sandbox")

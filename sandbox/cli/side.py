@@ -21,7 +21,7 @@ from sandbox.cli.common import (
     check_steps,
     checked,
     chosen_method,
-    deck_changes,
+    changed_deck,
     gif_settings,
     printout_wanted,
     warner,
@@ -116,7 +116,7 @@ def load(args):
     from sandbox.io.load import load_side_input
 
     deck, table = load_side_input(args.deck) if args.deck else (APPENDIX_A, None)
-    return deck.with_changes(deck_changes(args, TIMING)), table
+    return changed_deck(deck, args, TIMING), table
 
 
 def run(args) -> int:

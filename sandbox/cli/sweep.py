@@ -15,7 +15,7 @@ from sandbox.cli.common import (
     add_outputs,
     check_steps,
     checked,
-    deck_changes,
+    changed_deck,
     printout_wanted,
     warner,
 )
@@ -101,7 +101,7 @@ def _study(args):
                 raise InputError(f"--set {name} is given twice; give it once")
             changes[name] = sweep.number_of(value, f"--set {item!r}")
         return SceneStudy(base.scene(changes)) if changes else base
-    deck = (load_side_input(args.deck)[0] if args.deck else APPENDIX_A).with_changes(deck_changes(args))
+    deck = changed_deck(load_side_input(args.deck)[0] if args.deck else APPENDIX_A, args)
     return sweep.SideStudy(deck, args.mode or DEFAULT_MODE)
 
 

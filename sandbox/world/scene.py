@@ -275,17 +275,19 @@ class Scene:
         return _Reader(source, Path(folder)).scene(parse_toml(text, source))
 
     def with_run(self, *, dt: float | None = None, stop: float | None = None,
-                 print_period: float | None = None) -> Scene:
-        """The scene with other run controls (validated as the file's)."""
+                 print_period: float | None = None, flags: dict[str, str] | None = None) -> Scene:
+        """The scene with other run controls, validated as the file's; a message about one
+        of them names its entry in `flags` (run key -> the command-line flag that gave it)
+        rather than the file."""
         data = {**self.as_read, "run": {**self.as_read.get("run", {}),
                                         **{k: v for k, v in (("dt", dt), ("stop", stop),
                                                              ("print_period", print_period)) if v is not None}}}
-        return self.from_data(data)
+        return self.from_data(data, flags)
 
-    def from_data(self, data: dict) -> Scene:
+    def from_data(self, data: dict, flags: dict[str, str] | None = None) -> Scene:
         """A scene from parsed TOML (`as_read` changed), its curve files read where this
-        scene's were."""
-        return _Reader(self.source, self.folder).scene(data)
+        scene's were; `flags` as for `with_run`."""
+        return _Reader(self.source, self.folder, flags).scene(data)
 
 
 # -- reading -------------------------------------------------------------------------
@@ -295,13 +297,22 @@ _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_-]{0,39}")
 class _Reader:
     """Reads and checks one scene's parsed TOML; every message names where the key is."""
 
-    def __init__(self, source: str, folder: Path):
+    def __init__(self, source: str, folder: Path, flags: dict[str, str] | None = None):
         self.source = source
         self.folder = folder
         self.system = "US"
+        self.flags = flags or {}
+
+    def place(self, where: str) -> str:
+        """Where a message puts a key: in the file, or on the command line (a flag)."""
+        return where if where.startswith("--") else f"{self.source}: {where}".rstrip(": ")
 
     def fail(self, where: str, message: str):
-        raise InputError(f"{self.source}: {where}{': ' if where else ''}{message}")
+        raise InputError(f"{self.place(where)}: {message}")
+
+    def run_where(self, *keys: str) -> str:
+        """Where a [run] value is from: the first of `keys` a flag gave, else the file."""
+        return next((self.flags[k] for k in keys if k in self.flags), "[run]")
 
     def table(self, value, where: str, allowed: tuple[str, ...], required: tuple[str, ...] = ()) -> dict:
         if not isinstance(value, dict):
@@ -320,7 +331,7 @@ class _Reader:
         the message gives it in the scene's."""
         unit = scene_unit(quantity, self.system)
         factor = scene_factor(quantity, self.system)
-        spec = Field(None, unit, key, key, lo / factor, hi / factor, lo_open, hi_open, name=f"{self.source}: {where}: {key}")
+        spec = Field(None, unit, key, key, lo / factor, hi / factor, lo_open, hi_open, name=f"{self.place(where)}: {key}")
         if key not in data:
             if default is None:
                 self.fail(where, f"{key!r} is missing")
@@ -371,14 +382,15 @@ class _Reader:
             self.fail("", str(exc))
         self.system = self.choice(data, "units", "", UNIT_SYSTEMS, "US")
         run = self.table(data.get("run", {}), "[run]", ("dt", "stop", "print_period"))
-        dt, stop, print_period = (self.number(run, name, "[run]", "time", 0.0, RUN_LIMITS[name], default=default)
+        dt, stop, print_period = (self.number(run, name, self.run_where(name), "time", 0.0, RUN_LIMITS[name],
+                                              default=default)
                                   for name, default in (("dt", 0.0005), ("stop", 3.0), ("print_period", 0.01)))
         every = print_period / dt
         if abs(every - round(every)) > 1e-9 * max(every, 1.0) or round(every) < 1:
-            self.fail("[run]", f"print_period = {num(print_period)} s is not a whole number of steps "
+            self.fail(self.run_where("print_period", "dt"), f"print_period = {num(print_period)} s is not a whole number of steps "
                                f"(dt = {num(dt)} s); valid: multiples of dt")
         if stop < dt:
-            self.fail("[run]", f"stop = {num(stop)} s is shorter than dt = {num(dt)} s")
+            self.fail(self.run_where("stop", "dt"), f"stop = {num(stop)} s is shorter than dt = {num(dt)} s")
         vehicles = tuple(self.vehicle(v, k) for k, v in enumerate(self.tables(data, "vehicle"), start=1))
         if not vehicles:
             self.fail("", "a scene needs at least one [[vehicle]]")
@@ -676,7 +688,7 @@ class _Reader:
                 worst = max(worst or (0.0, ""), (math.sqrt(2.0 * best[i] / mass[i]),
                                                   f"vehicle {vehicles[i].name!r} against another"))
         if worst and worst[0] * dt > limit:
-            self.fail("[run]", f"dt = {num(dt)} s cannot resolve the stiffest contact, {worst[1]}: half a period "
+            self.fail(self.run_where("dt"), f"dt = {num(dt)} s cannot resolve the stiffest contact, {worst[1]}: half a period "
                                f"{num(math.pi / worst[0])} s needs {STEPS_PER_CONTACT} steps; valid: dt <= "
                                f"{num(limit / worst[0])} s")
         velocity = np.array([(v.speed * math.cos(v.heading) - v.lateral_speed * math.sin(v.heading),
@@ -695,7 +707,7 @@ class _Reader:
         if closing * dt > 0.5 * reserve:
             u = scene_unit("length", self.system)
             f = scene_factor("length", self.system)
-            self.fail("[run]", f"dt = {num(dt)} s: the fastest closing speed moves {num(closing * dt / f)} {u} a step, "
+            self.fail(self.run_where("dt"), f"dt = {num(dt)} s: the fastest closing speed moves {num(closing * dt / f)} {u} a step, "
                                f"more than half of {name}'s {num(reserve / f)} {u} between its crushable depth and "
                                f"the CG; valid: dt <= {num(0.5 * reserve / closing)} s")
 

@@ -168,7 +168,7 @@ def test_console_script_has_no_traceback(tmp_path):
                           capture_output=True, text=True, cwd=tmp_path,
                           env={**os.environ, "PYTHONPATH": str(ROOT)})
     assert proc.returncode == 2
-    assert proc.stderr == ("crash-sandbox side: error: struck_weight (line 10) = -1 lb is out of range; "
+    assert proc.stderr == ("crash-sandbox side: error: --set 10=-1: struck_weight (line 10) = -1 lb is out of range; "
                            "valid range [1e-06, 1e+06] lb\n")
     assert proc.stdout == ""
 
