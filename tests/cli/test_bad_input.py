@@ -424,6 +424,20 @@ def test_a_record_too_short_to_filter_is_said_so(capsys, tmp_path):
     assert cli(capsys, "sandbox", scene, "--quiet", "--json", tmp_path / "o.json")[0] == 0
 
 
+@pytest.mark.parametrize("args, words", [
+    (("sandbox", SCENES / "t_bone.toml", "--dt", "0"), ["--dt: dt = 0 s is out of range"]),
+    (("sandbox", SCENES / "t_bone.toml", "--dt", "0.01"), ["--dt: dt = 0.01 s cannot resolve the stiffest contact"]),
+    (("sandbox", SCENES / "t_bone.toml", "--stop", "1e9"), ["--stop: stop = 1e+09 s is out of range"]),
+    (("sandbox", SCENES / "t_bone.toml", "--print-period", "0.00033"), ["--print-period: print_period = 0.00033 s"]),
+    (("side", "--dt", "0"), ["--dt 0: calc_period (line 2) = 0 s is out of range"]),
+    (("side", "--set", "9=abc"), ["--set 9=abc: restraint_stiffness (line 9) = 'abc' is not a number"]),
+    (("sweep", "--set", "10=-1", "--grid", "9=300,600"), ["--set 10=-1: struck_weight (line 10) = -1 lb"])])
+def test_a_command_line_setting_is_blamed_on_its_flag(capsys, args, words):
+    """`--dt 0` was reported as `t_bone.toml: [run]: dt = 0 s`."""
+    err = refused(capsys, *args, "--quiet", words=words)
+    assert "t_bone.toml" not in err
+
+
 def test_a_toml_string_is_not_a_number(capsys, tmp_path):
     deck = tmp_path / "deck.toml"
     deck.write_text('restraint_stiffness = "600"\n')
