@@ -7,6 +7,10 @@ Build (from the repository root):
 The gallery (``docs/examples``) is run at build time by sphinx-gallery; the
 validation tables are computed at build time by ``_ext/crash_docs.py`` from the
 tests' data and oracles; the API pages are generated from the docstrings.
+
+The site works offline: its math is typeset by the MathJax that sphinx-mathjax-offline
+copies into the build (``_static/mathjax``), and no page loads anything from the network
+(``tests/test_docs.py`` opens them in a browser to make sure).
 """
 
 from __future__ import annotations
@@ -32,6 +36,9 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 # be a document in no toctree (an error under -W), so they are made anew each time.
 for _generated in ("auto_examples", "api"):
     shutil.rmtree(DOCS / _generated, ignore_errors=True)
+# sphinx-gallery's timing pages load jQuery and DataTables from CDNs, so they are not
+# written (``write_computation_times`` below); one left by an earlier build is removed.
+(DOCS / "sg_execution_times.rst").unlink(missing_ok=True)
 
 # ``python -m sandbox`` and ``python -m sandbox.cli`` run the command line when imported;
 # autosummary imports every submodule it lists, so those two are stood in for by mock
@@ -50,6 +57,7 @@ extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.autosummary",
     "sphinx.ext.mathjax",
+    "sphinx-mathjax-offline",  # MathJax from the build's _static, not from a CDN
     "sphinx.ext.viewcode",
     "numpydoc",
     "sphinx_gallery.gen_gallery",
@@ -92,6 +100,7 @@ sphinx_gallery_conf = {
                          "examples/studies"],
     "within_subsection_order": "FileNameSortKey",
     "show_memory": False,
+    "write_computation_times": False,  # its pages load jQuery and DataTables from CDNs
     "abort_on_example_error": True,
     "capture_repr": (),
 }
