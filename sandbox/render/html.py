@@ -67,13 +67,18 @@ MAX_FRAMES = 300
 MAX_ROWS = 5000
 """Rows of a table shown at most (a sweep of millions of runs shows its first rows)."""
 STYLE = """
-body{font:14px/1.45 system-ui,sans-serif;margin:2em auto;max-width:1100px;padding:0 1em;color:#222}
+body{font:14px/1.45 system-ui,sans-serif;margin:2em auto;max-width:1100px;padding:0 1em;color:#222;
+overflow-wrap:break-word}
 h1{font-size:1.5em;margin-bottom:.2em}h2{font-size:1.15em;border-bottom:1px solid #ccc;margin-top:1.6em}
-.meta{color:#666}table{border-collapse:collapse;margin:.4em 0}td,th{border:1px solid #ddd;padding:2px 6px;
-text-align:right;vertical-align:top}th{background:#f3f3f3}th.sort{cursor:pointer}td.k,th.k{text-align:left}
-pre{background:#f8f8f8;padding:.6em;overflow-x:auto;font-size:12px}img.plot{max-width:100%}
+.meta{color:#666}.scroll{overflow-x:auto;max-width:100%}table{border-collapse:collapse;margin:.4em 0}
+td,th{border:1px solid #ddd;padding:2px 6px;text-align:right;vertical-align:top}
+th{background:#f3f3f3}th.sort{cursor:pointer}td.k,th.k{text-align:left}
+pre{background:#f8f8f8;padding:.6em;overflow-x:auto;font-size:12px}img.plot{max-width:100%;height:auto}
+.player{max-width:100%}.player img{max-width:100%;height:auto}
 .player button{font-size:14px;margin-right:.3em}.player input{width:60%;vertical-align:middle}
-.note{color:#666;font-size:.9em}
+.note{color:#666;font-size:.9em}.ok{color:#256;font-weight:600}
+.warning{background:#fff4e5;border-left:4px solid #c60;padding:.3em .6em;margin:.4em 0}
+.failed{background:#fde8e8;border-left:4px solid #c00;padding:.3em .6em;margin:.4em 0;font-weight:600}
 """
 SCRIPT = """
 for (const p of document.querySelectorAll('.player')) {
@@ -112,62 +117,166 @@ class Section:
     id: str = ""
 
 
-def _e(value) -> str:
+UNITS = (("ft_lb", "ft·lb"), ("lb_per_in", "lb/in"), ("m_s2", "m/s²"), ("deg_s", "deg/s"), ("km_h", "km/h"),
+         ("m_s", "m/s"), ("mph", "mph"), ("in", "in"), ("ft", "ft"), ("mm", "mm"), ("m", "m"), ("kn", "kN"),
+         ("n", "N"), ("kj", "kJ"), ("j", "J"), ("kg", "kg"), ("lb", "lb"), ("deg", "deg"), ("g", "g"), ("s", "s"))
+"""A key's unit suffix and how the unit is written, the longest spellings first: a key says
+its unit at its end (``delta_v_mph``, ``max_crush_in``, ``delta_v_km_h``, ``max_crush_mm``)
+and is shown in that unit, unconverted."""
+WORDS = {"delta v": "delta-V", "pdof": "PDOF", "oiv": "OIV", "ora": "ORA", "thiv": "THIV", "phd": "PHD",
+         "asi": "ASI", "ees": "EES", "cfc": "CFC", "nchrp": "NCHRP", "cg": "CG", "3ms": "3 ms", "pen": "penetration",
+         "decel": "deceleration", "accel": "acceleration", "dof": "DOF", "rms": "RMS", "ii": "II", "iii": "III",
+         "iv": "IV"}
+"""Abbreviations of the keys, as a reader spells them."""
+LABELS = {"crush_curve_lb_in": "crush curve [lb, in]", "max_crush_s": "time of max crush [s]",
+          "clip_3ms_g": "3 ms clip [g]", "clip_3ms_time_s": "3 ms clip time [s]", "message": "outcome"}
+"""Keys that read otherwise (an end that is not one unit, a time named by its event)."""
+FEW = 8
+"""A list of at most this many like dicts is laid out a column each, more a row each."""
+DIGITS = 4
+"""Significant figures of a number on the page (the JSON and the CSV keep them all)."""
+
+
+def escape(value) -> str:
     return html.escape(str(value), quote=True)
 
 
-def _number(value) -> str:
-    if isinstance(value, bool) or value is None:
-        return "-" if value is None else str(value).lower()
+def label(key: str) -> str:
+    """A JSON key as a reader reads it: words, abbreviations spelled out or capitalised, the
+    unit its suffix says in brackets -- ``delta_v_mph`` "delta-V [mph]", ``crush_energy_ft_lb``
+    "crush energy [ft·lb]", ``peak_force_kn`` "peak force [kN]"."""
+    key = str(key)
+    if key in LABELS:
+        return LABELS[key]
+    suffix, shown = _suffix(key)
+    words = " ".join(WORDS.get(w, w) for w in key.removesuffix("_" + suffix if suffix else "").split("_"))
+    for phrase, spelled in WORDS.items():
+        if " " in phrase:
+            words = f" {words} ".replace(f" {phrase} ", f" {spelled} ").strip()
+    return f"{words} [{shown}]" if shown else words
+
+
+def unit(key: str) -> str:
+    """The unit a key's suffix says, as it is written (``max_crush_mm`` "mm"), or ''."""
+    return _suffix(key)[1]
+
+
+def _suffix(key: str) -> tuple[str, str]:
+    """(the unit's suffix, the unit) of a key, ('', '') where it ends in none."""
+    return next(((suffix, shown) for suffix, shown in UNITS if key.endswith("_" + suffix)
+                 and len(key) > len(suffix) + 1), ("", ""))
+
+
+def number(value, exact: bool = False) -> str:
+    """A value as the page shows it: a float to `DIGITS` significant figures (no exponent
+    between 1e-4 and 1e9; `exact`: every digit, as an input was given), None and NaN (not
+    defined) as '-', booleans as yes/no, anything else as text."""
+    if value is None:
+        return "-"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
     if isinstance(value, float):
-        return "nan" if math.isnan(value) else f"{value:.6g}"
-    return _e(value)
+        if math.isnan(value):
+            return "-"
+        if exact or math.isinf(value):
+            return repr(value).removesuffix(".0")
+        if value == 0.0:
+            return "0"
+        power = math.floor(math.log10(abs(value)))
+        if -4 <= power < DIGITS:
+            return f"{value:.{DIGITS}g}"
+        if DIGITS <= power < 9:
+            return f"{round(value, DIGITS - 1 - power):.0f}"
+        return f"{value:.{DIGITS - 1}e}"
+    return escape(value)
 
 
 def image(png: bytes, alt: str) -> str:
     """A PNG, inlined."""
-    return f'<img class="plot" alt="{_e(alt)}" src="data:image/png;base64,{base64.b64encode(png).decode()}">'
+    return f'<img class="plot" alt="{escape(alt)}" src="data:image/png;base64,{base64.b64encode(png).decode()}">'
 
 
 def text(printout: str) -> str:
     """A printout, as it prints."""
-    return f"<pre>{_e(printout)}</pre>"
+    return f"<pre>{escape(printout)}</pre>"
+
+
+def scroll(body: str) -> str:
+    """`body` in a box as wide as the page that scrolls sideways when `body` is wider."""
+    return f'<div class="scroll">{body}</div>'
 
 
 def table(header: Sequence[str], rows: Iterable[Sequence], *, sortable: bool = False, keys: int = 0,
-          total: int | None = None) -> str:
-    """Rows under a header; the first `keys` columns are labels (left-aligned)."""
+          total: int | None = None, titles: Sequence[str] | None = None, exact: bool = False) -> str:
+    """Rows under a header, in a scrolling box; the first `keys` columns are labels (left-aligned);
+    `titles`, a header's tooltip each (the key a label stands for); `exact`: the numbers with
+    every digit (inputs)."""
     rows = list(rows)
     shown = rows[:MAX_ROWS]
     cls = ' class="sortable"' if sortable else ""
-    head = "".join(f'<th{" class=k" if c < keys else ""}>{_e(h)}</th>' for c, h in enumerate(header))
-    body = "".join("<tr>" + "".join(f'<td{" class=k" if c < keys else ""}>{_number(v)}</td>'
+    titles = titles or [""] * len(header)
+    head = "".join(f'<th{" class=k" if c < keys else ""}{_title(t)}>{escape(h)}</th>'
+                   for c, (h, t) in enumerate(zip(header, titles)))
+    head = f"<thead><tr>{head}</tr></thead>" if head else ""
+    body = "".join("<tr>" + "".join(f'<td{" class=k" if c < keys else ""}>{_cell(v, exact)}</td>'
                                     for c, v in enumerate(row)) + "</tr>" for row in shown)
     note = ""
     count = total if total is not None else len(rows)
     if count > len(shown):
         note = f'<p class="note">The first {len(shown)} of {count} rows; the CSV has them all.</p>'
-    return f"<table{cls}><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>{note}"
+    return scroll(f"<table{cls}>{head}<tbody>{body}</tbody></table>") + note
 
 
-def data(value, depth: int = 0) -> str:
-    """Nested dicts and lists as nested tables (a list of like dicts as one table)."""
+def _title(tip: str) -> str:
+    return f' title="{escape(tip)}"' if tip else ""
+
+
+def _cell(value, exact: bool = False) -> str:
+    """A table's cell: a number or text, or nested data as `data` lays it out."""
+    return data(value, as_given=exact) if isinstance(value, (Mapping, list, tuple)) else number(value, exact)
+
+
+def data(value, *, as_given: bool = False) -> str:
+    """Nested dicts and lists as nested tables: a dict as rows (key, value), its keys as
+    `label` reads them, the numbers to `DIGITS` (`as_given`: as an input file gives them, its
+    keys' spellings and every digit); a few like dicts (a
+    scene's vehicles) as one table of a column each, their nested dicts as rows under their
+    key ("tires: mu"), headed by their names where they have one; many as one table of a row
+    each; a list of lists as rows; a list of numbers on one line."""
+    name = str if as_given else label
     if isinstance(value, Mapping):
         if not value:
             return "-"
-        return "<table>" + "".join(f'<tr><th class="k">{_e(k)}</th><td class="k">{data(v, depth + 1)}</td></tr>'
-                                   for k, v in value.items()) + "</table>"
+        return scroll("<table>" + "".join(f'<tr><th class="k">{escape(name(k))}</th>'
+                                          f'<td class="k">{data(v, as_given=as_given)}</td></tr>'
+                                          for k, v in value.items()) + "</table>")
     if isinstance(value, (list, tuple)):
         if value and all(isinstance(v, Mapping) for v in value):
-            columns = list(dict.fromkeys(k for v in value for k in v))
-            return table(columns, ([_inline(v.get(c)) for c in columns] for v in value))
-        return ", ".join(_number(v) if not isinstance(v, (Mapping, list, tuple)) else data(v, depth + 1)
-                         for v in value) or "-"
-    return _number(value)
+            flat = [_flat(v) for v in value]
+            columns = list(dict.fromkeys(k for v in flat for k in v))
+            shown = [": ".join(name(k) for k in c) for c in columns]
+            if len(value) <= FEW:
+                named = all("name" in v for v in value)
+                heads = [str(v["name"]) if named else f"#{k + 1}" for k, v in enumerate(value)]
+                rows = ([s, *(v.get(c) for v in flat)] for s, c in zip(shown, columns)
+                        if not (named and c == ("name",)))
+                return table(["", *heads], rows, keys=1, exact=as_given)
+            return table(shown, ([v.get(c) for c in columns] for v in flat), exact=as_given)
+        if value and all(isinstance(v, (list, tuple)) for v in value):
+            return table([], value, exact=as_given)
+        return ", ".join(_cell(v, as_given) for v in value) or "-"
+    return number(value, as_given)
 
 
-def _inline(value):
-    return json.dumps(value) if isinstance(value, (Mapping, list, tuple)) else value
+def _flat(value: Mapping, above: tuple[str, ...] = ()) -> dict[tuple[str, ...], object]:
+    """A dict's entries by their path of keys, nested dicts opened."""
+    out = {}
+    for k, v in value.items():
+        if isinstance(v, Mapping) and v:
+            out.update(_flat(v, (*above, k)))
+        else:
+            out[(*above, k)] = v
+    return out
 
 
 def player(gif: bytes, labels: Sequence[str] | None = None, delay_ms: float | None = None) -> str:
@@ -199,7 +308,9 @@ def player(gif: bytes, labels: Sequence[str] | None = None, delay_ms: float | No
 def validation(program: str, mode: str) -> str:
     """What `program` in `mode` (or method) was checked against."""
     said = VALIDATION.get((program, mode))
-    return f"<p>{_e(said)}</p>" if said else f"<p>No validation is recorded for {_e(program)} / {_e(mode)}.</p>"
+    if said:
+        return f"<p>{escape(said)}</p>"
+    return f"<p>No validation is recorded for {escape(program)} / {escape(mode)}.</p>"
 
 
 def page(title: str, subtitle: str, sections: Sequence[Section]) -> str:
@@ -207,14 +318,14 @@ def page(title: str, subtitle: str, sections: Sequence[Section]) -> str:
     from sandbox import __version__
 
     made = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    toc = " &middot; ".join(f'<a href="#{_e(s.id or _slug(s.title))}">{_e(s.title)}</a>' for s in sections)
-    body = "".join(f'<section id="{_e(s.id or _slug(s.title))}"><h2>{_e(s.title)}</h2>{s.body}</section>'
+    toc = " &middot; ".join(f'<a href="#{escape(s.id or _slug(s.title))}">{escape(s.title)}</a>' for s in sections)
+    body = "".join(f'<section id="{escape(s.id or _slug(s.title))}"><h2>{escape(s.title)}</h2>{s.body}</section>'
                    for s in sections)
     return (f'<!doctype html><html lang="en"><head><meta name="generator" content="crash-sandbox">'
             f'<meta charset="utf-8"><meta http-equiv="Content-Security-Policy" content="{CSP}">'
             f'<meta name="viewport" content="width=device-width, initial-scale=1">'
-            f"<title>{_e(title)}</title><style>{STYLE}</style></head><body>"
-            f'<h1>{_e(title)}</h1><p class="meta">{_e(subtitle)} &middot; crash-sandbox {_e(__version__)} '
+            f"<title>{escape(title)}</title><style>{STYLE}</style></head><body>"
+            f'<h1>{escape(title)}</h1><p class="meta">{escape(subtitle)} &middot; crash-sandbox {escape(__version__)} '
             f"&middot; {made}</p><nav>{toc}</nav>{body}<script>{SCRIPT}</script></body></html>\n")
 
 
