@@ -372,3 +372,20 @@ def test_the_point_of_impact_is_where_the_car_meets_the_wall_or_the_pole():
     first = impact_points(pole)[0]
     assert abs(np.hypot(*(first - (10.0, -41.5))) - 6.0) < 1.0
     assert abs(first[0] - 10.0) < 6.0 and first[1] > -41.5  # on the car's side of the pole
+
+
+def test_the_key_results_put_every_warning_first(pages):
+    """A face that bottomed out and an energy audit that does not close (as the summary's
+    `warnings` words them) are said in the key results, above the vehicles' numbers."""
+    from sandbox.render.report import key_results
+
+    summary = _summary(pages, "sandbox")
+    summary["warnings"] = ["striking front bottomed out at 0.0500 s: past its crushable depth the structure is rigid",
+                           "energy audit: +3.1% of the initial kinetic energy is not accounted for by the laws"]
+    summary["vehicles"]["struck"]["at_rest"] = True
+    summary["vehicles"]["striking"]["at_rest"] = False
+    panel = key_results(summary)
+    said = re.findall(r'<p class="warning">(.*?)</p>', panel)
+    assert said == [f"Warning: {w}" for w in summary["warnings"]] + [
+        "Warning: striking was still moving at the end of the run: its rest position is where it was then"]
+    assert panel.index('class="warning"') < panel.index("<h3>Vehicles</h3>")
