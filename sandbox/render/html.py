@@ -125,8 +125,8 @@ its unit at its end (``delta_v_mph``, ``max_crush_in``, ``delta_v_km_h``, ``max_
 and is shown in that unit, unconverted."""
 WORDS = {"delta v": "delta-V", "pdof": "PDOF", "oiv": "OIV", "ora": "ORA", "thiv": "THIV", "phd": "PHD",
          "asi": "ASI", "ees": "EES", "cfc": "CFC", "nchrp": "NCHRP", "cg": "CG", "3ms": "3 ms", "pen": "penetration",
-         "decel": "deceleration", "accel": "acceleration", "dof": "DOF", "rms": "RMS", "ii": "II", "iii": "III",
-         "iv": "IV"}
+         "decel": "deceleration", "accel": "acceleration", "long": "longitudinal", "lat": "lateral", "dof": "DOF",
+         "rms": "RMS", "ii": "II", "iii": "III", "iv": "IV"}
 """Abbreviations of the keys, as a reader spells them."""
 LABELS = {"crush_curve_lb_in": "crush curve [lb, in]", "max_crush_s": "time of max crush [s]",
           "clip_3ms_g": "3 ms clip [g]", "clip_3ms_time_s": "3 ms clip time [s]", "message": "outcome"}
@@ -144,10 +144,14 @@ def escape(value) -> str:
 def label(key: str) -> str:
     """A JSON key as a reader reads it: words, abbreviations spelled out or capitalised, the
     unit its suffix says in brackets -- ``delta_v_mph`` "delta-V [mph]", ``crush_energy_ft_lb``
-    "crush energy [ft·lb]", ``peak_force_kn`` "peak force [kN]"."""
+    "crush energy [ft·lb]", ``peak_force_kn`` "peak force [kN]"; a sweep's output of a body,
+    ``struck.delta_v_long_mph``, "struck: delta-V longitudinal [mph]"."""
     key = str(key)
     if key in LABELS:
         return LABELS[key]
+    owner, dot, key = key.rpartition(".")
+    if dot:
+        return f"{owner}: {label(key)}"
     suffix, shown = _suffix(key)
     words = " ".join(WORDS.get(w, w) for w in key.removesuffix("_" + suffix if suffix else "").split("_"))
     for phrase, spelled in WORDS.items():

@@ -316,14 +316,16 @@ def test_the_side_page_gives_the_occupant_note_once(pages):
 @pytest.mark.parametrize("key, label", [
     ("delta_v_mph", "delta-V [mph]"), ("max_crush_in", "max crush [in]"),
     ("crush_energy_ft_lb", "crush energy [ft·lb]"), ("peak_force_lb", "peak force [lb]"),
-    ("pulse_duration_s", "pulse duration [s]"), ("pdof_deg", "PDOF [deg]"), ("peak_accel_g", "peak acceleration [g]"), ("thiv_km_h", "THIV [km/h]"), ("oiv_m_s", "OIV [m/s]"),
+    ("pulse_duration_s", "pulse duration [s]"), ("pdof_deg", "PDOF [deg]"), ("peak_accel_g", "peak acceleration [g]"),
+    ("thiv_km_h", "THIV [km/h]"), ("oiv_m_s", "OIV [m/s]"),
     ("yaw_rate_change_deg_s", "yaw rate change [deg/s]"), ("max_crush_s", "time of max crush [s]"),
     # the SI spellings of an SI scene's summary: shown in their own units, not converted
     ("delta_v_km_h", "delta-V [km/h]"), ("max_crush_m", "max crush [m]"), ("max_crush_mm", "max crush [mm]"),
     ("peak_force_n", "peak force [N]"), ("peak_force_kn", "peak force [kN]"), ("crush_energy_j", "crush energy [J]"),
     ("weight_kg", "weight [kg]"), ("peak_accel_m_s2", "peak acceleration [m/s²]"),
     ("rest_position_m", "rest position [m]"),
-    ("asi", "ASI"), ("residual_fraction", "residual fraction"), ("at_rest", "at rest")])
+    ("asi", "ASI"), ("residual_fraction", "residual fraction"), ("at_rest", "at rest"),
+    ("struck.delta_v_long_mph", "struck: delta-V longitudinal [mph]"), ("car.rest_x_in", "car: rest x [in]")])
 def test_a_label_says_the_unit_its_key_ends_in(key, label):
     from sandbox.render.html import label as labelled
 
