@@ -14,6 +14,7 @@ reads the result; it never steps physics.
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Polygon
 
 from reference import units
@@ -58,6 +59,13 @@ def impact_points(result: SandboxResult, i: int = 0) -> list[np.ndarray]:
 def diagram_png(result: SandboxResult, i: int = 0, summary: dict | None = None, dpi: int = 110) -> bytes:
     """The scale diagram of scene i (see the module) as PNG bytes; `summary`, its
     `summary_dict` where the caller has it (whether each vehicle is at rest)."""
+    return png_bytes(diagram(result, i, summary, dpi))
+
+
+def diagram(result: SandboxResult, i: int = 0, summary: dict | None = None, dpi: int = 110) -> Figure:
+    """The scale diagram of scene i as a matplotlib figure of one axes, in the scene's length
+    unit: each vehicle's path is the line of gid "path <name>", the nth point of impact
+    "impact <n>"."""
     summary = summary or result.summary_dict(i)
     run = result.runs[i]
     scene, r = run.scene, run.record
@@ -80,7 +88,7 @@ def diagram_png(result: SandboxResult, i: int = 0, summary: dict | None = None, 
         ahead = 0.5 * v.length / per * np.array([np.cos(heading[0]), np.sin(heading[0])])
         ax.annotate("", xy=(x[0] / per + ahead[0], y[0] / per + ahead[1]), xytext=(x[0] / per, y[0] / per),
                     arrowprops={"arrowstyle": "->", "color": edge})
-        ax.plot(x / per, y / per, color=edge, lw=1, alpha=0.8)
+        ax.plot(x / per, y / per, color=edge, lw=1, alpha=0.8, gid=f"path {v.name}")
         rest = _to_ground(_dented(v.outline(), dents[k]), x[-1], y[-1], heading[-1]) / per
         ax.add_patch(Polygon(rest, closed=True, fc=fill, ec=edge, lw=1.5, alpha=0.9))
         ax.annotate(f"{v.name}, t = 0", (x[0] / per, y[0] / per), fontsize=8, color=edge, ha="center", va="bottom",
@@ -90,7 +98,7 @@ def diagram_png(result: SandboxResult, i: int = 0, summary: dict | None = None, 
                     xytext=(0, -4), textcoords="offset points", weight="bold")
     for n, point in enumerate(impact_points(result, i), start=1):
         if np.isfinite(point).all():
-            ax.plot(*(point / per), marker="X", ms=9, color="k", mec="w")
+            ax.plot(*(point / per), marker="X", ms=9, color="k", mec="w", gid=f"impact {n}")
             ax.annotate(str(n), point / per, fontsize=8, xytext=(5, 5), textcoords="offset points")
     ax.set_aspect("equal", adjustable="datalim")
     ax.invert_yaxis()  # Y to the vehicles' right at heading 0, drawn down as in the animation
@@ -99,5 +107,5 @@ def diagram_png(result: SandboxResult, i: int = 0, summary: dict | None = None, 
     ax.grid(alpha=0.3)
     ax.set_title(f"{scene.title or 'scene'}\ndashed: t = 0; filled: the end, deformed; X: the point of each "
                  f"collision's impact; lines: the CGs' paths (to scale, {unit})", fontsize=9)
-    return png_bytes(fig)
+    return fig
 

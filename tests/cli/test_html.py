@@ -391,3 +391,23 @@ def test_the_key_results_put_every_warning_first(pages):
     assert said == [f"Warning: {w}" for w in summary["warnings"]] + [
         "Warning: striking was still moving at the end of the run: its rest position is where it was then"]
     assert panel.index('class="warning"') < panel.index("<h3>Vehicles</h3>")
+
+
+def test_the_diagram_is_to_scale_in_the_scene_s_unit():
+    """The same crash as a US and as an SI scene (tests/world/test_sandbox_cli.py): the SI
+    diagram is the US one with every length times 0.0254 m/in, to the runs' agreement (1e-5),
+    on axes of equal scale."""
+    from sandbox.render.diagram import diagram
+    from sandbox.world import simulate
+    from tests.world.test_sandbox_cli import si_and_us
+
+    us, si = (diagram(simulate(scene)) for scene in si_and_us())
+    (a,), (b,) = us.axes, si.axes
+    assert (a.get_xlabel(), b.get_xlabel()) == ("X [in]", "X [m]")
+    assert a.get_aspect() == b.get_aspect() == 1.0
+    paths = [[line for line in ax.lines if line.get_gid() == "path a"][0] for ax in (a, b)]
+    for get in ("get_xdata", "get_ydata"):
+        inches, metres = (getattr(p, get)() for p in paths)
+        np.testing.assert_allclose(metres, inches * 0.0254, rtol=1e-5, atol=1e-6)
+    points = [[line.get_xydata()[0] for line in ax.lines if line.get_gid() == "impact 1"][0] for ax in (a, b)]
+    np.testing.assert_allclose(points[1], points[0] * 0.0254, rtol=1e-5, atol=1e-6)
