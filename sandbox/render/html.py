@@ -186,12 +186,12 @@ def number(value, exact: bool = False) -> str:
             return repr(value).removesuffix(".0")
         if value == 0.0:
             return "0"
-        power = math.floor(math.log10(abs(value)))
-        if -4 <= power < DIGITS:
-            return f"{value:.{DIGITS}g}"
-        if DIGITS <= power < 9:
-            return f"{round(value, DIGITS - 1 - power):.0f}"
-        return f"{value:.{DIGITS - 1}e}"
+        rounded = float(f"{value:.{DIGITS - 1}e}")
+        power = math.floor(math.log10(abs(rounded)))
+        if not -4 <= power < 9:
+            return f"{rounded:.{DIGITS - 1}e}"
+        shown = f"{rounded:.{max(DIGITS - 1 - power, 0)}f}"
+        return shown.rstrip("0").rstrip(".") if "." in shown else shown
     return escape(value)
 
 

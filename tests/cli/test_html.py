@@ -334,7 +334,7 @@ def test_a_label_says_the_unit_its_key_ends_in(key, label):
 
 @pytest.mark.parametrize("value, shown", [
     (15.839329895942011, "15.84"), (-5.561816994954532, "-5.562"), (140314.90683229815, "140300"),
-    (48397.993309542755, "48400"), (0.0765, "0.0765"), (-0.0005349379143691867, "-0.0005349"), (0.0, "0"),
+    (48397.993309542755, "48400"), (9999.6, "10000"), (0.0765, "0.0765"), (1.0e-7, "1.000e-07"), (-0.0005349379143691867, "-0.0005349"), (0.0, "0"),
     (75.0, "75"), (None, "-"), (float("nan"), "-"), (True, "yes"), (3, "3")])
 def test_a_number_shows_four_significant_figures(value, shown):
     from sandbox.render.html import number
