@@ -4,7 +4,10 @@ Each builder takes the run's result and the pieces the command draws anyway
 (the printout, the plot, the animation) and returns the page: the title and
 what made the run, what that was checked against, the animation, the
 summary and severity, the events, the plots, the report's tables, and every
-input with its unit.
+input with its unit.  A sandbox page opens with its key results
+(`key_results`) and its scale diagram (`sandbox.render.diagram`).  The
+summary's keys are shown as `html.label` reads them, its numbers to
+`html.DIGITS` significant figures, the run's status as `outcome` words it.
 """
 
 from __future__ import annotations
