@@ -19,7 +19,7 @@ import time
 
 from reference.side_impact import APPENDIX_A, simulate
 from sandbox.engine import EngineOptions
-from sandbox.render.gif import frames, gif_bytes
+from sandbox.render.side import frames, gif_bytes
 from sandbox.render.settings import GifSettings
 
 

@@ -19,7 +19,7 @@ from sandbox.cli.common import ENGINE_METHODS
 from sandbox.engine import EngineOptions
 from sandbox.io import check_outputs, csv_text, json_text, load_side_input, write_atomic
 from sandbox.io.scripts import run_named
-from sandbox.render.gif import gif_bytes
+from sandbox.render.side import gif_bytes
 from sandbox.render.plots import side_impact_png
 
 HERE = Path(__file__).parent

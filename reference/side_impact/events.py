@@ -33,6 +33,9 @@ import numpy as np
 
 STEP, OC, D, S, REGULAR, R = 0, 1, 2, 3, 4, 5
 LABELS = {STEP: "", OC: "OC", D: "D", S: "S", REGULAR: "", R: "R"}
+BODIES = {"OC": (3,), "D": (1, 2), "S": (1, 2), "R": (1, 2)}
+"""The bodies each event's label concerns: 1 the struck vehicle, 2 the striking vehicle,
+3 the occupant (the histories' suffixes)."""
 
 ENGAGED, DISENGAGED, SEPARATED = 0, 1, 2
 """States of O5 between steps (listing values 1, 3, 5)."""

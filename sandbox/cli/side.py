@@ -152,7 +152,7 @@ def run(args) -> int:
 
     @functools.cache
     def gif_file():
-        from sandbox.render.gif import gif_bytes
+        from sandbox.render.side import gif_bytes
 
         return gif_bytes(result, 0, gif)
 

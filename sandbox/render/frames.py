@@ -13,7 +13,7 @@ import numpy as np
 
 from reference.frames.analysis import FrameResult
 from sandbox.render.figure import figure, png_bytes
-from sandbox.render.gif import encode, pygame  # gif sets up headless SDL first
+from sandbox.render.gif import encode, font, indices, number, pygame, wrap
 from sandbox.render.settings import GifSettings
 
 PALETTE = {
@@ -121,8 +121,7 @@ def frames(result: FrameResult, settings: GifSettings | None = None, n_frames: i
     def screen(p):
         return (int(10 + (p[0] - lo[0]) * scale), int(settings.height - 10 - (p[1] - lo[1]) * scale))
 
-    pygame.font.init()
-    font = pygame.font.Font(None, max(14, settings.height // 26))
+    text_font = font(settings.height)
     surface = pygame.Surface((settings.width, settings.height), depth=8)
     surface.set_palette(list(PALETTE.values()))
     out = np.empty((len(lams), settings.height, settings.width), dtype=np.uint8)
@@ -147,15 +146,15 @@ def frames(result: FrameResult, settings: GifSettings | None = None, n_frames: i
         for h, at in _hinge_points(result, xy, index, magnify * shape[f]):
             if h.load_factor <= lam + 1e-12:
                 pygame.draw.circle(surface, INDEX["hinge"], screen(at), 9, 2)
-                label = font.render(str(h.order), False, PALETTE["hinge"])
+                label = text_font.render(str(h.order), False, PALETTE["hinge"])
                 x, y = screen(at)
                 surface.blit(label, (x - label.get_width() // 2, y - label.get_height() // 2))
         n_formed = sum(1 for lam_h, _ in formed if lam_h <= lam + 1e-12)
-        text = (f"load factor {lam:.4g} of {top:.4g}   hinges {n_formed}   "
-                f"deflections x{magnify:.3g}")
-        surface.blit(font.render(text, False, PALETTE["text"]), (8, 6))
-        out[f] = np.frombuffer(pygame.image.tobytes(surface, "P"), dtype=np.uint8).reshape(
-            settings.height, settings.width)
+        readouts = [f"load factor {number(lam, '.4g')} of {number(top, '.4g')}", f"hinges {n_formed}",
+                    f"deflections x{number(magnify, '.3g')}"]
+        for n, line in enumerate(wrap(readouts, text_font, settings.width - 16)):
+            surface.blit(text_font.render(line, False, PALETTE["text"]), (8, 6 + n * text_font.get_linesize()))
+        out[f] = indices(surface)
     return out
 
 

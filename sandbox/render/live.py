@@ -3,7 +3,7 @@ and -- for a sandbox scene -- edited at t = 0 and run again.
 
 The whole run is made first (a side impact recorded at every step, or a scene to
 its end); playback only draws.  Each frame is drawn at the playback time by the
-painter the GIFs use (`sandbox.render.gif.SideImpactScene.draw`,
+painter the GIFs use (`sandbox.render.side.SideImpactScene.draw`,
 `sandbox.render.scene.ScenePainter.draw`) onto an 8-bit palette surface of the
 frame's size, copied onto the window's canvas, and the time bar is drawn
 below it: the played part, the events as ticks, the state (playing or paused,
@@ -46,7 +46,8 @@ import numpy as np
 
 from reference.core import InputError
 from sandbox.io.safety import Output, check_outputs, write_atomic
-from sandbox.render.gif import SideImpactScene, palette_surface, pygame
+from sandbox.render.gif import font, number, palette_surface, pygame
+from sandbox.render.side import SideImpactScene
 from sandbox.render.settings import GifSettings
 
 BAR = 36
@@ -112,8 +113,7 @@ class Player:
         self.painter = self._painter(self._simulate(), None)
         self.frame = palette_surface(self.settings, self.painter.palette)
         self.canvas = pygame.Surface(self.size)
-        pygame.font.init()
-        self.font = pygame.font.Font(None, 20)
+        self.font = font(self.settings.height)
 
     # -- the run --------------------------------------------------------------------
     def _simulate(self, stop: float | None = None):
@@ -380,7 +380,8 @@ class Player:
             pygame.draw.line(canvas, INK["event"], (x, y0 + 2), (x, y0 + 13))
         pygame.draw.line(canvas, INK["text"], (round(at), y0 + 1), (round(at), y0 + 15), 2)
         state = "paused" if self.paused else "playing"
-        text = (f"{state}  x{self.speed:g}  t = {self.t:.3f} / {t_end:.3f} s  (step {self.print_period:g} s)"
+        text = (f"{state}  x{self.speed:g}  t = {number(self.t, '.3f')} / {number(t_end, '.3f')} s  "
+                f"(step {self.print_period:g} s)"
                 + ("  edited" if self.stale else ""))
         line, colour = (self.error, INK["error"]) if self.error else (f"{text}   {self.message}".rstrip(), INK["text"])
         while line and self.font.size(line)[0] > self.size[0] - 2 * MARGIN:
@@ -388,7 +389,7 @@ class Player:
         canvas.blit(self.font.render(line, True, colour), (x0, y0 + 17))
 
     def caption(self) -> str:
-        return f"crash-sandbox play: {self.name}  t = {self.t:.3f} s" + ("  (paused)" if self.paused else "")
+        return f"crash-sandbox play: {self.name}  t = {number(self.t, '.3f')} s" + ("  (paused)" if self.paused else "")
 
 
 class Window:

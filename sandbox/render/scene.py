@@ -2,13 +2,16 @@
 
 Drawing never steps physics: it reads a `SandboxResult` (every step is in it)
 and draws, to scale in the report's space frame (X to the right, Y down, as
-the side impact's GIF), the barriers, each vehicle with each face drawn
-crushed strip by strip (its crush at that time, from the undeformed face), the marks of sliding wheels, the occupants inside their
-compartments, and a caption of the time, every vehicle's speed and deepest
-crush, and every occupant's lateral acceleration.  One frame at any time is
-`ScenePainter.draw` (the GIF and the live window draw with it).  The palette
-extends the side impact's (`sandbox.render.gif`), whose view, grid, encoder
-and frame timing it shares.
+the side impact's GIF), the barriers, each vehicle in its own colour with each
+face drawn crushed strip by strip (its crush at that time, from the undeformed
+face), the marks of sliding wheels, the occupants inside their compartments
+(cut by the crushed outline: intrusion pushes them in), every body labelled by
+name beside it, and a header of the time, the title, every vehicle's speed and
+deepest crush and every occupant's lateral acceleration, wrapped onto as many
+lines as they need, then the latest events with the bodies they concern.  One
+frame at any time is `ScenePainter.draw` (the GIF and the live window draw with
+it).  The view, font, header, colours, grid, encoder and frame timing are
+`sandbox.render.gif`'s.
 """
 
 from __future__ import annotations
@@ -22,27 +25,30 @@ from reference import units
 from reference.world.registry import TIRE_LAWS
 from sandbox.render.figure import figure, png_bytes
 from sandbox.render.gif import (
-    HEADER,
+    BASE_PALETTE,
+    BODY_COLOURS,
+    Header,
     View,
-    _grid,
+    body_palette,
     encode,
+    event_line,
+    font,
+    grid,
+    label,
+    number,
     palette_frames,
     pygame,
     scale_label,
 )
-from sandbox.render.gif import PALETTE as SIDE_PALETTE
 from sandbox.render.settings import GifSettings
-from sandbox.world.geometry import strip_centres
+from sandbox.world.geometry import clip, strip_centres
 from sandbox.world.result import SandboxResult
-from sandbox.world.scene import FACES, barrier_polygon
+from sandbox.world.scene import FACES, barrier_name, barrier_polygon
 
-VEHICLE_COLOURS = (((196, 214, 236), (52, 101, 164)), ((244, 200, 196), (204, 0, 0)),
-                   ((215, 235, 200), (78, 154, 6)), ((252, 233, 190), (206, 92, 0)),
-                   ((225, 210, 235), (92, 53, 102)), ((210, 225, 225), (46, 90, 90)))
-"""(fill, edge) of each vehicle, in the scene's order, repeating."""
-PALETTE = {**SIDE_PALETTE, "barrier": (85, 87, 83), "barrier_fill": (186, 189, 182), "mark": (60, 60, 60),
-           **{f"vehicle_{k}_{part}": colour for k, pair in enumerate(VEHICLE_COLOURS)
-              for part, colour in zip(("fill", "edge"), pair)}}
+PALETTE = {**BASE_PALETTE, "barrier": (85, 87, 83), "barrier_fill": (186, 189, 182), "mark": (60, 60, 60),
+           "occupant": (0, 0, 0), "restraint": (78, 154, 6), "wall": (136, 138, 133), **body_palette("vehicle")}
+"""Each vehicle's edge and label ``vehicle_<k>`` and fill ``vehicle_<k>_fill`` are `BODY_COLOURS`' k-th, in
+the scene's order, repeating after 20."""
 INDEX = {name: i for i, name in enumerate(PALETTE)}
 SLIDING = math.tan(math.radians(6.0))
 """A wheel leaves a mark while it slides: its slip angle beyond 6 deg, or locked and moving."""
@@ -138,9 +144,14 @@ class ScenePainter:
         self.t_end = float(run.record["t"][-1])
         self.print_period = run.scene.print_period
         self.events = [(te, code) for te, code, _ in run.events if code != "max crush"]
-        self.view = view or View(*bounds(result, i), settings)
+        self.ticker = [event_line(te, code, (" ".join(bodies),) if code == "bottomed out" else bodies)
+                       for te, code, bodies in run.events if code != "max crush"]
+        self.carrier = {v.name: n for n, v in enumerate(self.scene.vehicles)}
         self.polygons = [barrier_polygon(b) for b in self.scene.barriers]
         self.lateral = [units.g_from_in_s2(result.occupant_in_vehicle_frame(i, o)[1]) for o in self.scene.occupants]
+        self.font = font(settings.height)
+        self.header = Header(self.font, settings, self.readouts(0.0, 0, _dents_at(result, i, 0)), len(self.events))
+        self.view = view or View(*bounds(result, i), settings, self.header.top)
         w, h = settings.width, settings.height
         self.marks = []  # per vehicle: the pixels of its wheels' marks, (steps, 4, 2), -1 where none
         for marks in _sliding_wheels(result, i):
@@ -150,20 +161,32 @@ class ScenePainter:
             inside = finite & (px[..., 0] >= 0) & (px[..., 0] < w) & (px[..., 1] >= 0) & (px[..., 1] < h)
             px[~inside] = -1
             self.marks.append(px)
-        pygame.font.init()
-        self.font = pygame.font.Font(None, max(14, settings.height // 28))
 
     def step(self, t: float) -> int:
         """The last recorded step at or before `t` [s]."""
         r = self.record["t"]
         return int(np.clip(np.searchsorted(r, t + 1e-12, side="right") - 1, 0, len(r) - 1))
 
+    def shapes(self, dents: dict[int, dict[int, np.ndarray]]) -> tuple[list[np.ndarray], list[np.ndarray]]:
+        """Each vehicle's outline and each occupant's compartment, in its vehicle's frame
+        [in], at a step's `dents` (`_dents_at`): the box with each face pushed in by its
+        crush strip by strip (`_dented`), and the compartment's limits cut by that same
+        outline (a side crushed past the compartment's edge pushes the compartment in)."""
+        outlines = [_dented(v.outline(), dents[n]) for n, v in enumerate(self.scene.vehicles)]
+        rooms = []
+        for o in self.scene.occupants:
+            rear, front, left, right = o.compartment
+            px, py = o.position
+            room = [(px - rear, py - left), (px + front, py - left), (px + front, py + right), (px - rear, py + right)]
+            rooms.append(np.array(clip([tuple(p) for p in outlines[self.carrier[o.vehicle]]], room)))
+        return outlines, rooms
+
     def draw(self, surface, t: float) -> None:
         """The frame at time `t` [s] onto the 8-bit `surface` of `palette`."""
         scene, r, view = self.scene, self.record, self.view
         k = self.step(t)
         surface.fill(INDEX["background"])
-        _grid(surface, view)
+        grid(surface, view, INDEX)
         for barrier, poly in zip(scene.barriers, self.polygons):
             if barrier.kind == "pole":
                 centre = view.screen(barrier.center)[0]
@@ -179,45 +202,49 @@ class ScenePainter:
             pixels[upto[:, 0], upto[:, 1]] = INDEX["mark"]
         del pixels  # unlocks the surface
         dents = _dents_at(self.result, self.i, k)
-        for n, v in enumerate(scene.vehicles):
-            x, y, heading = r[f"{v.name}.x"][k], r[f"{v.name}.y"][k], r[f"{v.name}.heading"][k]
-            body = view.screen(_to_ground(_dented(v.outline(), dents[n]), x, y, heading))
-            colour = n % len(VEHICLE_COLOURS)
+        outlines, rooms = self.shapes(dents)
+        poses = [tuple(r[f"{v.name}.{q}"][k] for q in ("x", "y", "heading")) for v in scene.vehicles]
+        bodies = []
+        for n, (outline, pose) in enumerate(zip(outlines, poses)):
+            body = view.screen(_to_ground(outline, *pose))
+            colour = n % len(BODY_COLOURS)
             pygame.draw.polygon(surface, INDEX[f"vehicle_{colour}_fill"], body)
-            pygame.draw.polygon(surface, INDEX[f"vehicle_{colour}_edge"], body, 2)
-        for o in scene.occupants:
-            x, y, heading = (r[f"{o.vehicle}.{q}"][k] for q in ("x", "y", "heading"))
-            rear, front, left, right = o.compartment
-            px, py = o.position
-            room = [(px - rear, py - left), (px + front, py - left), (px + front, py + right), (px - rear, py + right)]
-            pygame.draw.polygon(surface, INDEX["wall"], view.screen(_to_ground(room, x, y, heading)), 1)
-            seat = view.screen(_to_ground([o.position], x, y, heading))[0]
+            pygame.draw.polygon(surface, INDEX[f"vehicle_{colour}"], body, 2)
+            bodies.append(body)
+        occupants = []
+        for o, room in zip(scene.occupants, rooms):
+            pose = poses[self.carrier[o.vehicle]]
+            if len(room) > 2:
+                pygame.draw.polygon(surface, INDEX["wall"], view.screen(_to_ground(room, *pose)), 1)
+            seat = view.screen(_to_ground([o.position], *pose))[0]
             here = view.screen((r[f"{o.name}.x"][k], r[f"{o.name}.y"][k]))[0]
+            radius = max(3, int(6 * view.scale))
             pygame.draw.line(surface, INDEX["restraint"], seat, here, 2)
-            pygame.draw.circle(surface, INDEX["occupant"], here, max(3, int(6 * view.scale)))
-        self._readouts(surface, t, k, dents)
+            pygame.draw.circle(surface, INDEX["occupant"], here, radius)
+            occupants.append([(here[0], here[1] - radius), (here[0], here[1] + radius)])
+        top = view.top
+        for n, (barrier, poly) in enumerate(zip(scene.barriers, self.polygons), start=1):
+            label(surface, self.font, barrier_name(n), PALETTE["barrier"], view.screen(poly), top)
+        for n, (v, body) in enumerate(zip(scene.vehicles, bodies)):
+            label(surface, self.font, v.name, PALETTE[f"vehicle_{n % len(BODY_COLOURS)}"], body, top)
+        for o, at in zip(scene.occupants, occupants):
+            label(surface, self.font, o.name, PALETTE["occupant"], at, top, ("below", "above", "right", "left"),
+                  box=False)
+        past = sum(1 for te, _ in self.events if te <= t + 1e-12)
+        self.header.draw(surface, PALETTE, self.readouts(t, k, dents), self.ticker[:past])
+        scale_label(surface, self.font, self.settings)
 
-    def _readouts(self, surface, t: float, k: int, dents: dict[int, dict[int, np.ndarray]]) -> None:
-        """The time and title; each vehicle's speed and deepest crush; each occupant's lateral
-        acceleration in its vehicle's frame; the events so far."""
-        scene, r, font = self.scene, self.record, self.font
-        vehicles = "   ".join(
-            f"{v.name} {units.mph_from_in_s(math.hypot(r[f'{v.name}.vx'][k], r[f'{v.name}.vy'][k])):5.1f} mph "
-            f"crush {max((float(d.max()) for d in dents[n].values()), default=0.0):5.2f} in"
-            for n, v in enumerate(scene.vehicles))
-        occupants = "   ".join(f"{o.name} lateral {lateral[k]:6.2f} g"
-                               for o, lateral in zip(scene.occupants, self.lateral))
-        surface.blit(font.render(f"t = {t:.3f} s   {scene.title}"[:100], False, PALETTE["text"]), (8, 4))
-        surface.blit(font.render(vehicles[:110], False, PALETTE["text"]), (8, 4 + HEADER // 3))
-        x = 8
-        if occupants:
-            text = font.render(occupants[:60], False, PALETTE["text"])
-            surface.blit(text, (x, 4 + 2 * HEADER // 3))
-            x += text.get_width() + 16
-        past = [f"{code} {te:.3f}" for te, code in self.events if te <= t + 1e-12]
-        if past:
-            surface.blit(font.render("  ".join(past[-6:])[:110], False, PALETTE["event"]), (x, 4 + 2 * HEADER // 3))
-        scale_label(surface, font, self.settings)
+    def readouts(self, t: float, k: int, dents: dict[int, dict[int, np.ndarray]]) -> list[str]:
+        """The header's readouts at time `t` (step `k`): the time and title; each vehicle's
+        speed and deepest crush; each occupant's lateral acceleration in its vehicle's frame."""
+        scene, r = self.scene, self.record
+        vehicles = [
+            f"{v.name} {number(units.mph_from_in_s(math.hypot(r[f'{v.name}.vx'][k], r[f'{v.name}.vy'][k])), '5.1f')}"
+            f" mph crush {number(max((float(d.max()) for d in dents[n].values()), default=0.0), '5.2f')} in"
+            for n, v in enumerate(scene.vehicles)]
+        occupants = [f"{o.name} lateral {number(lateral[k], '6.2f')} g"
+                     for o, lateral in zip(scene.occupants, self.lateral)]
+        return [f"t = {number(t, '.3f')} s", *([scene.title] if scene.title else []), *vehicles, *occupants]
 
 
 def frames(result: SandboxResult, i: int = 0, settings: GifSettings | None = None) -> np.ndarray:
@@ -240,7 +267,7 @@ def scene_png(result: SandboxResult, i: int = 0, dpi: int = 110) -> bytes:
     fig = figure(10.0, 9.0, dpi)
     paths, speed, accel, force = fig.subplots(2, 2).ravel()
     for n, v in enumerate(scene.vehicles):
-        colour = tuple(c / 255 for c in VEHICLE_COLOURS[n % len(VEHICLE_COLOURS)][1])
+        colour = tuple(c / 255 for c in BODY_COLOURS[n % len(BODY_COLOURS)])
         paths.plot(r[f"{v.name}.x"], r[f"{v.name}.y"], color=colour, label=v.name)
         speed.plot(t, units.mph_from_in_s(np.hypot(r[f"{v.name}.vx"], r[f"{v.name}.vy"])), color=colour,
                    label=v.name)

@@ -21,7 +21,7 @@ import numpy as np
 from reference.springs.exact import linear_response
 from reference.springs.runner import SpringResult
 from sandbox.render.figure import figure, png_bytes
-from sandbox.render.gif import encode, frame_times, palette_surface, pygame  # gif sets up headless SDL first
+from sandbox.render.gif import encode, font, frame_times, indices, number, palette_surface, pygame, wrap
 from sandbox.render.settings import GifSettings
 
 PALETTE: dict[str, tuple[int, int, int]] = {
@@ -110,8 +110,7 @@ def frames(result: SpringResult, i: int = 0, settings: GifSettings | None = None
     layout = _Layout(result, i, settings)
     states = spring_states(result, i)
     title = result.deck(i).title or "spring network"
-    pygame.font.init()
-    font = pygame.font.Font(None, max(14, settings.height // 28))
+    text_font = font(settings.height)
     surface = palette_surface(settings, PALETTE)
     times = frame_times(result.t[-1], settings)
     rows = np.clip(np.searchsorted(result.t, times + 1e-12, side="right") - 1, 0, len(result.t) - 1)
@@ -134,7 +133,8 @@ def frames(result: SpringResult, i: int = 0, settings: GifSettings | None = None
             ink = INDEX[STATES[states[r, k]]]
             y = layout.lane_y(layout.lane[k])
             _zigzag(surface, ink, xa, xb, y, width=3 if states[r, k] == 3 else 2)
-            label = font.render(f"{s.id}: {result.force[i, r, k]:.5g}", False, PALETTE[STATES[states[r, k]]])
+            label = text_font.render(f"{s.id}: {number(result.force[i, r, k], '.5g')}", False,
+                                     PALETTE[STATES[states[r, k]]])
             below = layout.lane[k] > 0  # a second spring between the same masses: label under it
             surface.blit(label, (int((xa + xb) / 2 - label.get_width() / 2),
                                  int(y + 10 if below else y - 22)))
@@ -143,20 +143,19 @@ def frames(result: SpringResult, i: int = 0, settings: GifSettings | None = None
             rect = pygame.Rect(int(cx - half_w), int(layout.line_y - half_h), int(2 * half_w), int(2 * half_h))
             pygame.draw.rect(surface, INDEX["block_fill"], rect)
             pygame.draw.rect(surface, INDEX["block"], rect, 2)
-            name = font.render(str(j), False, PALETTE["block"])
+            name = text_font.render(str(j), False, PALETTE["block"])
             surface.blit(name, (int(cx - name.get_width() / 2), int(layout.line_y - name.get_height() / 2)))
-            speed = font.render(f"v {result.v[i, r, j - 1]:.4g}", False, PALETTE["text"])
+            speed = text_font.render(f"v {number(result.v[i, r, j - 1], '.4g')}", False, PALETTE["text"])
             surface.blit(speed, (int(cx - speed.get_width() / 2), int(layout.line_y + half_h + 6)))
-        head = f"t = {t:.4f}   {title}"[:90]
-        surface.blit(font.render(head, False, PALETTE["text"]), (8, 6))
+        for n, line in enumerate(wrap([f"t = {number(t, '.4f')}", title], text_font, settings.width - 16)):
+            surface.blit(text_font.render(line, False, PALETTE["text"]), (8, 6 + n * text_font.get_linesize()))
         x = 8
-        for text, ink in (("springs:", "text"), *((name, name) for name in STATES),
+        for word, ink in (("springs:", "text"), *((name, name) for name in STATES),
                           (f"({layout.frame})", "text")):
-            rendered = font.render(text, False, PALETTE[ink])
+            rendered = text_font.render(word, False, PALETTE[ink])
             surface.blit(rendered, (x, settings.height - 22))
             x += rendered.get_width() + 10
-        out[f] = np.frombuffer(pygame.image.tobytes(surface, "P"), dtype=np.uint8).reshape(
-            settings.height, settings.width)
+        out[f] = indices(surface)
     return out
 
 

@@ -691,7 +691,7 @@ class _Reader:
                                   "place them apart")
             for k, barrier in enumerate(barriers, start=1):
                 if geometry.area_centroid(geometry.clip(a, barrier_polygon(barrier)))[0] > TOUCH_AREA:
-                    self.fail("", f"vehicle {vehicles[i].name!r} overlaps barrier {k} at t = 0; place it apart")
+                    self.fail("", f"vehicle {vehicles[i].name!r} overlaps {barrier_name(k)} at t = 0; place it apart")
 
 
 TOUCH_AREA = 1e-6
@@ -699,6 +699,11 @@ TOUCH_AREA = 1e-6
 (the round-off of a heading of -90 deg puts a face 1e-14 in into another)."""
 WALL_THICKNESS = 1e4
 """How far a wall reaches behind its face [in]: nothing passes it."""
+
+
+def barrier_name(k: int) -> str:
+    """The name of the scene's k-th barrier (from 1), as events, contacts and pictures give it."""
+    return f"barrier {k}"
 
 
 def barrier_polygon(barrier: Barrier) -> list[geometry.Point]:

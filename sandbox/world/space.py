@@ -78,7 +78,7 @@ from reference.world import RELOAD, CrushMemory, coulomb_friction, crush_force, 
 from reference.world.crush import loads, mean_memory
 from reference.world.registry import TANGENTIAL_LAWS, TIRE_LAWS
 from sandbox.world import geometry
-from sandbox.world.scene import FACES, Scene, barrier_polygon
+from sandbox.world.scene import FACES, Scene, barrier_name, barrier_polygon
 
 VEHICLE, BARRIER, OCCUPANT, COMPARTMENT = 1, 2, 3, 4
 """Collision types."""
@@ -616,7 +616,7 @@ class SandboxSpace:
         return geometry.most_opposed_face(self.polygon(pair.struck), (dx, dy))
 
     def names(self, pair: ContactPair) -> tuple[str, ...]:
-        other = (self.vehicles[pair.other].name if pair.other is not None else f"barrier {pair.barrier + 1}")
+        other = (self.vehicles[pair.other].name if pair.other is not None else barrier_name(pair.barrier + 1))
         return (self.vehicles[pair.struck].name, other)
 
     def _other_face_strips(self, pair: ContactPair, a, u, inward, strips) -> np.ndarray:

@@ -206,7 +206,9 @@ def test_a_vehicle_dragged_at_t0_moves_by_the_distance_over_the_scale(display, t
     w = window(load_scene(T_BONE), paused=True, save_dir=tmp_path, write=tmp_path / "edited.toml")
     player = w.player
     scale = player.view.scale  # [px/in]
-    fill = np.array([244, 200, 196])  # the second vehicle's fill (the striking car)
+    from sandbox.render.scene import PALETTE
+
+    fill = np.array(PALETTE["vehicle_1_fill"])  # the second vehicle's fill (the striking car)
     before, area = centroid(shown(pygame), fill)
     start = np.array(player.view.screen((40.0, 128.0))[0])  # the striking car's CG in the file
     end = start + (30, 24)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from reference.side_impact import APPENDIX_A, DeckError, simulate
-from sandbox.render.gif import INDEX, frames, gif_bytes
+from sandbox.render.side import INDEX, frames, gif_bytes
 from sandbox.render.plots import side_impact_png
 from sandbox.render.settings import GifSettings
 

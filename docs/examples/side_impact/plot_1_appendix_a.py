@@ -39,7 +39,7 @@ print("\n".join(text[text.index("OCCUPANT"):].splitlines()[:29]))
 # its front shortened by its crush, the occupant on the restraint inside the
 # compartment limits, the event labels as they happen.  200 frames per simulated
 # second played at 0.1x.
-from sandbox.render.gif import gif_bytes
+from sandbox.render.side import gif_bytes
 from sandbox.render.settings import GifSettings
 
 Path("appendix_a.gif").write_bytes(gif_bytes(result, settings=GifSettings(width=480, height=360, fps=200, speed=0.1)))
