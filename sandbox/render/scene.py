@@ -74,22 +74,24 @@ def _to_ground(points, x, y, angle) -> np.ndarray:
 
 
 def _dented(outline, dents: dict[int, np.ndarray]) -> np.ndarray:
-    """The box `outline` (vehicle frame, faces in order) with each face in `dents` pushed in
-    by its crush, strip by strip (the crush of the strip at each end moves that corner)."""
-    out = []
+    """The box `outline` (vehicle frame, faces in order, counter-clockwise) with each face in
+    `dents` pushed in by its crush, strip by strip: a point at each strip's centre, and
+    each corner moved in by the crush at the ends of both faces that meet there (a side
+    crushed to its end takes the corner with it, leaving no spur)."""
     n = len(outline)
+    corners = np.array(outline, dtype=float)
+    units = np.roll(corners, -1, axis=0) - corners
+    lengths = np.hypot(units[:, 0], units[:, 1])
+    units /= lengths[:, None]
+    inward = np.stack([-units[:, 1], units[:, 0]], axis=1)  # counter-clockwise: inward is left of a face
+    ends = [(p[0], p[-1]) if p is not None and p.any() else (0.0, 0.0) for p in (dents.get(f) for f in range(n))]
+    out = []
     for face in range(n):
-        a, b = np.array(outline[face]), np.array(outline[(face + 1) % n])
+        out.append(corners[face] + inward[face] * ends[face][0] + inward[face - 1] * ends[face - 1][1])
         profile = dents.get(face)
-        if profile is None or not profile.any():
-            out.append(a)
-            continue
-        length = float(np.hypot(*(b - a)))
-        unit = (b - a) / length
-        inward = np.array([-unit[1], unit[0]])  # the box is counter-clockwise: inward is left of the face
-        along = np.concatenate([[0.0], strip_centres(length, len(profile)), [length]])
-        depth = np.concatenate([profile[:1], profile, profile[-1:]])
-        out.extend(a + unit * s + inward * d for s, d in zip(along, depth))
+        if profile is not None and profile.any():
+            along = strip_centres(float(lengths[face]), len(profile))
+            out.extend(corners[face] + units[face] * s + inward[face] * d for s, d in zip(along, profile))
     return np.array(out)
 
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from reference.side_impact import APPENDIX_A, DeckError, simulate
-from sandbox.render.side import INDEX, frames, gif_bytes
+from sandbox.render.side import INDEX, SideImpactScene, frames, gif_bytes
 from sandbox.render.plots import side_impact_png
 from sandbox.render.settings import GifSettings
 
@@ -88,3 +88,40 @@ def test_plot_is_a_png_with_the_curves():
     assert image.shape[0] > 600 and image.shape[1] > 600
     # the first curve colour (matplotlib C0, #1f77b4) is drawn
     assert (np.abs(image[..., :3].astype(int) - (31, 119, 180)).sum(axis=-1) < 30).sum() > 200
+
+
+def test_the_ticker_names_the_bodies_of_each_event():
+    """Each event line names the bodies the report's event concerns: OC the occupant (its
+    compartment wall), D, S and R the two vehicles (Sec. 4.2)."""
+    scene = SideImpactScene(simulate(APPENDIX_A, record="steps"), 0, SETTINGS)
+    codes = [code for _, code in scene.events]
+    assert {"OC", "D"} <= set(codes)
+    for (t, code), line in zip(scene.events, scene.ticker):
+        assert line.startswith(f"{t:.3f} s  {code}  ")
+        assert line.endswith("occupant" if code == "OC" else "struck car / striking car")
+
+
+def test_the_struck_side_crushed_past_the_compartment_pushes_it_in():
+    """Appendix A: the occupant 22 in left of vehicle 1's CG, the compartment's right limit
+    48 in from it (y = 26 in), the side at y = 39 in: 13 in between.  A dent of 10 in
+    leaves the compartment as given; one of 20 in at the occupant's station moves its
+    right edge to 39 - 20 = 19 in (the dent's flat part, +-39 in about x = 12 in, spans the
+    compartment, x = 0 .. 24 in)."""
+    scene = SideImpactScene(simulate(SHORT, record="steps"), 0, SETTINGS)
+    for crush, edge in ((0.0, 26.0), (10.0, 26.0), (20.0, 19.0)):
+        room = scene.compartment_outline(scene.struck_outline(crush, 12.0))
+        assert room[:, 1].max() == pytest.approx(edge) and room[:, 1].min() == pytest.approx(-26.0)
+        assert room[:, 0].min() == pytest.approx(0.0) and room[:, 0].max() == pytest.approx(24.0)
+
+
+def test_each_body_is_labelled_beside_it(gif):
+    """The struck car's name in its colour just above it, the striking car's beside it."""
+    _, stack = gif
+    frame = stack[0]
+    ys, xs = np.nonzero(frame == INDEX["struck_fill"])
+    line = SideImpactScene(simulate(SHORT, record="steps"), 0, SETTINGS).font.get_linesize()
+    above = frame[ys.min() - 3 - line:ys.min() - 3, xs.min():xs.max() + 1]
+    assert (above == INDEX["struck"]).sum() > 20
+    ys, xs = np.nonzero(frame == INDEX["striking_fill"])
+    beside = frame[ys.min():ys.max() + 1, xs.max() + 3:]
+    assert (beside == INDEX["striking"]).sum() > 20
