@@ -132,8 +132,11 @@ class Header:
         return wrap(readouts, self.font, self.width)
 
     def draw(self, surface, palette, readouts, events) -> None:
-        """The readouts in the text colour, then the latest events (ticker lines), one a line."""
+        """The readouts in the text colour, then the latest events (ticker lines), one a line,
+        on the background (over the drawing, should they need more lines than `top` holds)."""
         lines = self.lines(readouts)
+        shown = len(lines) + min(len(events), self.ticker)
+        surface.fill(palette["background"], (0, 0, surface.get_width(), 4 + shown * self.line))
         for n, text in enumerate(lines):
             surface.blit(self.font.render(text, False, palette["text"]), (8, 4 + n * self.line))
         for n, text in enumerate(events[len(events) - self.ticker:] if self.ticker else []):
@@ -141,11 +144,13 @@ class Header:
 
 
 def label(surface, font: pygame.font.Font, text: str, colour, body, top: int,
-          sides: tuple[str, ...] = ("above", "below", "right", "left"), box: bool = True) -> None:
+          sides: tuple[str, ...] = ("above", "below", "right", "left"), box: bool = True, avoid=()) -> None:
     """`text` in `colour` -- on the background (`box`) or over what is drawn -- beside the
     pixels `body` (a body's outline, or its top and bottom): on the first of `sides`
-    where it fits inside the drawing (below the header's `top` px), else on the first
-    side kept inside the frame; nothing where the body is outside the drawing."""
+    where it fits inside the drawing (below the header's `top` px) clear of the boxes
+    around the pixels of each of `avoid` (the other bodies), else on the first where it
+    fits, else on the first kept inside the frame; nothing where the body is outside
+    the drawing."""
     pts = np.atleast_2d(np.asarray(body))
     width, height = surface.get_size()
     (x0, y0), (x1, y1) = pts.min(axis=0), pts.max(axis=0)
@@ -156,7 +161,10 @@ def label(surface, font: pygame.font.Font, text: str, colour, body, top: int,
     cx, cy = int(round((x0 + x1 - w) / 2)), int(round((y0 + y1 - h) / 2))
     at = {"above": (cx, y0 - h - 2), "below": (cx, y1 + 2), "right": (x1 + 3, cy), "left": (x0 - w - 3, cy)}
     fits = [at[side] for side in sides if 0 <= at[side][0] <= width - w and top <= at[side][1] <= height - h]
-    x, y = fits[0] if fits else at[sides[0]]
+    others = [(np.min(o, axis=0), np.max(o, axis=0)) for o in (np.atleast_2d(np.asarray(o)) for o in avoid)]
+    clear = [(x, y) for x, y in fits
+             if not any(x < b[0] and a[0] < x + w and y < b[1] and a[1] < y + h for a, b in others)]
+    x, y = (clear or fits or [at[sides[0]]])[0]
     surface.blit(picture, (min(max(x, 0), width - w), min(max(y, top), height - h)))
 
 

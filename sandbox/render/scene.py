@@ -228,7 +228,8 @@ class ScenePainter:
         for n, (barrier, poly) in enumerate(zip(scene.barriers, self.polygons), start=1):
             label(surface, self.font, barrier_name(n), PALETTE["barrier"], view.screen(poly), top)
         for n, (v, body) in enumerate(zip(scene.vehicles, bodies)):
-            label(surface, self.font, v.name, PALETTE[f"vehicle_{n % len(BODY_COLOURS)}"], body, top)
+            label(surface, self.font, v.name, PALETTE[f"vehicle_{n % len(BODY_COLOURS)}"], body, top,
+                  avoid=bodies[:n] + bodies[n + 1:])
         for o, at in zip(scene.occupants, occupants):
             label(surface, self.font, o.name, PALETTE["occupant"], at, top, ("below", "above", "right", "left"),
                   box=False)

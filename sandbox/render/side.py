@@ -211,8 +211,9 @@ class SideImpactScene:
         radius = max(3, int(6 * view.scale))
         pygame.draw.circle(surface, ink["occupant"], occupant, radius)
         top = view.top
-        label(surface, self.font, NAMES[1], PALETTE["struck"], bodies[0], top)
-        label(surface, self.font, NAMES[2], PALETTE["striking"], bodies[1], top, ("below", "right", "left", "above"))
+        label(surface, self.font, NAMES[1], PALETTE["struck"], bodies[0], top, avoid=bodies[1:])
+        label(surface, self.font, NAMES[2], PALETTE["striking"], bodies[1], top, ("below", "right", "left", "above"),
+              avoid=bodies[:1])
         label(surface, self.font, NAMES[3], PALETTE["occupant"],
               [(occupant[0], occupant[1] - radius), (occupant[0], occupant[1] + radius)], top,
               ("below", "above", "right", "left"), box=False)
