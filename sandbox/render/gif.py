@@ -131,12 +131,13 @@ class Header:
         """The readouts' lines."""
         return wrap(readouts, self.font, self.width)
 
-    def draw(self, surface, palette, readouts, events) -> None:
-        """The readouts in the text colour, then the latest events (ticker lines), one a line,
-        on the background (over the drawing, should they need more lines than `top` holds)."""
+    def draw(self, surface, palette, readouts, events, top: int) -> None:
+        """The readouts in the text colour, then the latest events (ticker lines), one a line;
+        on the background where they reach below `top` (a view kept from another run)."""
         lines = self.lines(readouts)
-        shown = len(lines) + min(len(events), self.ticker)
-        surface.fill(palette["background"], (0, 0, surface.get_width(), 4 + shown * self.line))
+        bottom = 4 + (len(lines) + min(len(events), self.ticker)) * self.line
+        if bottom > top:
+            surface.fill(palette["background"], (0, 0, surface.get_width(), bottom))
         for n, text in enumerate(lines):
             surface.blit(self.font.render(text, False, palette["text"]), (8, 4 + n * self.line))
         for n, text in enumerate(events[len(events) - self.ticker:] if self.ticker else []):

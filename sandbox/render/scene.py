@@ -234,7 +234,7 @@ class ScenePainter:
             label(surface, self.font, o.name, PALETTE["occupant"], at, top, ("below", "above", "right", "left"),
                   box=False)
         past = sum(1 for te, _ in self.events if te <= t + 1e-12)
-        self.header.draw(surface, PALETTE, self.readouts(t, k, dents), self.ticker[:past])
+        self.header.draw(surface, PALETTE, self.readouts(t, k, dents), self.ticker[:past], top)
         scale_label(surface, self.font, self.settings)
 
     def readouts(self, t: float, k: int, dents: dict[int, dict[int, np.ndarray]]) -> list[str]:

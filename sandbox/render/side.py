@@ -237,7 +237,8 @@ class SideImpactScene:
 
     def _readouts(self, surface, t: float, r: int) -> None:
         past = [k for k, (te, _) in enumerate(self.events) if te <= t + 1e-12]
-        self.header.draw(surface, PALETTE, self.readouts(t, r), self.ticker[:len(past)])
+        self.header.draw(surface, PALETTE, self.readouts(t, r), self.ticker[:len(past)],
+                         self.view.top)
         if past and t - self.events[past[-1]][0] < 0.01:  # a new event: a large label for 10 ms
             text = self.big.render(self.events[past[-1]][1], False, PALETTE["event"])
             surface.blit(text, (self.settings.width - text.get_width() - 12, self.view.top + 8))
