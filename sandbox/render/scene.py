@@ -80,10 +80,10 @@ def _dented(outline, dents: dict[int, np.ndarray]) -> np.ndarray:
     crushed to its end takes the corner with it, leaving no spur)."""
     n = len(outline)
     corners = np.array(outline, dtype=float)
-    units = np.roll(corners, -1, axis=0) - corners
-    lengths = np.hypot(units[:, 0], units[:, 1])
-    units /= lengths[:, None]
-    inward = np.stack([-units[:, 1], units[:, 0]], axis=1)  # counter-clockwise: inward is left of a face
+    along_face = np.roll(corners, -1, axis=0) - corners
+    lengths = np.hypot(along_face[:, 0], along_face[:, 1])
+    along_face /= lengths[:, None]
+    inward = np.stack([-along_face[:, 1], along_face[:, 0]], axis=1)  # counter-clockwise: inward is left
     ends = [(p[0], p[-1]) if p is not None and p.any() else (0.0, 0.0) for p in (dents.get(f) for f in range(n))]
     out = []
     for face in range(n):
@@ -91,7 +91,7 @@ def _dented(outline, dents: dict[int, np.ndarray]) -> np.ndarray:
         profile = dents.get(face)
         if profile is not None and profile.any():
             along = strip_centres(float(lengths[face]), len(profile))
-            out.extend(corners[face] + units[face] * s + inward[face] * d for s, d in zip(along, profile))
+            out.extend(corners[face] + along_face[face] * s + inward[face] * d for s, d in zip(along, profile))
     return np.array(out)
 
 
@@ -145,9 +145,10 @@ class ScenePainter:
         self.scene, self.record = run.scene, run.record
         self.t_end = float(run.record["t"][-1])
         self.print_period = run.scene.print_period
-        self.events = [(te, code) for te, code, _ in run.events if code != "max crush"]
+        shown = [event for event in run.events if event[1] != "max crush"]
+        self.events = [(te, code) for te, code, _ in shown]
         self.ticker = [event_line(te, code, (" ".join(bodies),) if code == "bottomed out" else bodies)
-                       for te, code, bodies in run.events if code != "max crush"]
+                       for te, code, bodies in shown]
         self.carrier = {v.name: n for n, v in enumerate(self.scene.vehicles)}
         self.polygons = [barrier_polygon(b) for b in self.scene.barriers]
         self.lateral = [units.g_from_in_s2(result.occupant_in_vehicle_frame(i, o)[1]) for o in self.scene.occupants]
