@@ -19,7 +19,8 @@ from matplotlib.patches import Circle, Polygon
 
 from reference import units
 from sandbox.render.figure import figure, png_bytes
-from sandbox.render.scene import VEHICLE_COLOURS, _dented, _dents_at, _to_ground
+from sandbox.render.gif import BODY_COLOURS, tint
+from sandbox.render.scene import _dented, _dents_at, _to_ground
 from sandbox.world.result import SandboxResult
 from sandbox.world.scene import FACES
 
@@ -81,7 +82,8 @@ def diagram(result: SandboxResult, i: int = 0, summary: dict | None = None, dpi:
         else:
             ax.plot(*(np.array([barrier.start, barrier.end]).T / per), color="0.3", lw=3)
     for k, v in enumerate(scene.vehicles):
-        fill, edge = (tuple(c / 255 for c in colour) for colour in VEHICLE_COLOURS[k % len(VEHICLE_COLOURS)])
+        edge = BODY_COLOURS[k % len(BODY_COLOURS)]
+        fill, edge = (tuple(c / 255 for c in colour) for colour in (tint(edge), edge))
         x, y, heading = r[f"{v.name}.x"], r[f"{v.name}.y"], r[f"{v.name}.heading"]
         start = _to_ground(v.outline(), x[0], y[0], heading[0]) / per
         ax.add_patch(Polygon(start, closed=True, fill=False, ec=edge, ls="--", lw=1.2))
