@@ -191,7 +191,10 @@ class ContactPair:
     strip_max: np.ndarray | None = None
     """... and its largest."""
     other_strip: np.ndarray | None = None
-    """The other face's strip facing each strip of the struck face (at first contact)."""
+    """The other face's strip facing each strip of the struck face (at first contact) ..."""
+    struck_strip: np.ndarray | None = None
+    """... and the struck face's strip facing each of the other's (-1: none), so that where
+    the other's strips are the narrower, each takes the crush of the strip facing it."""
     bearing: float | None = None
     """Against a pole: the bearing of the vehicle's CG from the pole at first contact, in
     the vehicle's frame [rad] (`SandboxSpace._turned_from_barrier`)."""
@@ -619,9 +622,11 @@ class SandboxSpace:
         other = (self.vehicles[pair.other].name if pair.other is not None else self.scene.barriers[pair.barrier].name)
         return (self.vehicles[pair.struck].name, other)
 
-    def _other_face_strips(self, pair: ContactPair, a, u, inward, strips) -> np.ndarray:
-        """The other face's strip facing each strip of the struck face: where the other
-        body's surface is along each strip's line, projected on the other face."""
+    def _facing_strips(self, pair: ContactPair, a, u, inward, strips) -> tuple[np.ndarray, np.ndarray]:
+        """The other face's strip facing each strip of the struck face (where the other
+        body's surface is along each strip's line, projected on the other face), and the
+        struck face's strip facing each of the other's (its centre projected on the struck
+        face; -1 beyond the struck face's ends)."""
         damage = self.damage[pair.other][pair.other_face]
         poly = self.polygon(pair.other)
         oa, ob = poly[pair.other_face], poly[(pair.other_face + 1) % 4]
@@ -629,7 +634,12 @@ class SandboxSpace:
         ox, oy = (ob[0] - oa[0]) / length, (ob[1] - oa[1]) / length
         px = a[0] + u[0] * strips.centre + inward[0] * strips.depth
         py = a[1] + u[1] * strips.centre + inward[1] * strips.depth
-        return damage.strip_of((px - oa[0]) * ox + (py - oa[1]) * oy)
+        other = damage.strip_of((px - oa[0]) * ox + (py - oa[1]) * oy)
+        centres = damage.centres
+        along = (oa[0] + ox * centres - a[0]) * u[0] + (oa[1] + oy * centres - a[1]) * u[1]
+        struck = self.damage[pair.struck][pair.struck_face]
+        facing = np.where((along >= 0.0) & (along <= struck.length), struck.strip_of(along), -1)
+        return other, facing
 
     def _contact(self, key: tuple, add) -> bool:
         """One touching pair's forces; False if the bodies no longer reach the struck face
@@ -674,7 +684,7 @@ class SandboxSpace:
             return geometry.area_centroid(geometry.clip(poly, o_poly))[0] > 0.0
         other_damage = self.damage[other][pair.other_face] if other is not None else None
         if other is not None and pair.other_strip is None:
-            pair.other_strip = self._other_face_strips(pair, a, u, inward, strips)
+            pair.other_strip, pair.struck_strip = self._facing_strips(pair, a, u, inward, strips)
         if pair.memory is None:  # a dent already there is met again, not crushed anew
             before = damage.residual.copy()
             if other_damage is not None:
@@ -938,8 +948,13 @@ class SandboxSpace:
         pair.depth_struck = float(damage.current.max())
         if other_damage is None:
             return
-        hit = pair.other_strip[touched]
-        residual, crush = residual_2[touched], crush_2[touched]
+        # each touched strip's crush goes to the other's strip facing it, and each of the
+        # other's strips facing a touched strip takes its crush (the narrower strips all get one)
+        facing = np.flatnonzero(pair.struck_strip >= 0)
+        facing = facing[touched[pair.struck_strip[facing]]]
+        hit = np.r_[pair.other_strip[touched], facing]
+        residual = np.r_[residual_2[touched], residual_2[pair.struck_strip[facing]]]
+        crush = np.r_[crush_2[touched], crush_2[pair.struck_strip[facing]]]
         # several strips of the struck face may face one of the other's: the deepest counts
         np.maximum.at(other_damage.residual, hit, residual)
         np.maximum.at(other_damage.dynamic, hit, crush)

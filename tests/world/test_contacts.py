@@ -283,3 +283,20 @@ def test_a_spinning_car_grazing_a_wall_gains_no_energy(law):
     assert audit["tangential_ft_lb"] >= 0.0 and audit["crush_ft_lb"] >= 0.0
     assert audit["final_kinetic_ft_lb"] < audit["initial_kinetic_ft_lb"]
     assert abs(audit["residual_fraction"]) < 0.01
+
+
+def test_narrow_strips_against_wide_ones_all_take_the_crush():
+    """A car's front (20 strips of 3.9 in) square into the middle of a stopped car's side
+    (20 strips of 9.5 in), both faces the report's linear law k: the faces are springs in
+    series (k / 2), so each face's crush is half of v sqrt(m_eff / (k / 2)) with m_eff = m / 2,
+    i.e. v sqrt(m / k) / 2, the same across the front.  Each side strip passed its crush to
+    one front strip only: the front's profile was [16.3, 6.8, 6.2, 5.7, 0, 5.8] in a T-bone."""
+    k, v = 4000.0, 30.0 * MPH
+    result = simulate(scene(car("striking", x=-200.0) + car("struck", speed=0.0, heading=90.0, x=0.0),
+                            stop=0.2))
+    vehicles = result.summary_dict()["vehicles"]
+    expected = v * math.sqrt(MASS / k) / 2
+    front = vehicles["striking"]["crush_profile_in"]["front"]
+    side = vehicles["struck"]["crush_profile_in"]["right"]
+    assert front == pytest.approx([expected] * 6, rel=0.01)
+    assert side[1:5] == pytest.approx([expected] * 4, rel=0.01)
