@@ -168,3 +168,74 @@ def scene_unit(quantity: str, system: str) -> str:
     """The unit of `quantity` in a scene of units `system`."""
     us, si, _, _ = SCENE_QUANTITIES[quantity]
     return us if system == "US" else si
+
+
+OUTPUT_SUFFIXES = {
+    "US": (),
+    "SI": (("_ft_lb", "_j", IN_PER_FT * N_PER_LB * M_PER_IN), ("_mph", "_km_h", IN_PER_S_PER_MPH / IN_S_PER_KM_H),
+           ("_in", "_m", M_PER_IN), ("_lb", "_n", N_PER_LB)),
+}
+"""How an output key's unit suffix reads in each unit system, with the factor from the US
+unit: the outputs are worked out in mph, in, lb and ft-lb, and an SI scene's read in km/h,
+m, N and J (``delta_v_mph`` is ``delta_v_km_h``, ``max_crush_in`` is ``max_crush_m``).  The
+suffixes that are the same in both (``_s``, ``_deg``, ``_g``, ``_m_s``, ``_km_h``) stay."""
+NAMED = frozenset({"vehicles", "occupants"})
+"""Output keys whose keys are the bodies' names, never converted."""
+AS_GIVEN = frozenset({"scene"})
+"""Output keys that echo the input as given (already in its units), never converted."""
+
+
+def output_key(key: str, system: str) -> tuple[str, float]:
+    """`key` as an output of a `system` scene spells it, and the factor to its values."""
+    for us, other, factor in OUTPUT_SUFFIXES[system]:
+        if key.endswith(us):
+            return key[: -len(us)] + other, factor
+    return key, 1.0
+
+
+def in_system(data, system: str):
+    """An output (dicts, lists, numbers; worked out in US units) in the units of `system`:
+    each key with a unit suffix renamed (`output_key`) and every number under it scaled;
+    where the summary already has the key in that system (``delta_v_km_h`` beside
+    ``delta_v_mph``) the one it has is kept.  The keys under `NAMED` keys are names."""
+    if system == "US" or not isinstance(data, (dict, list)):
+        return data
+    if isinstance(data, list):
+        return [in_system(v, system) for v in data]
+    out = {}
+    for key, value in data.items():
+        name, factor = output_key(key, system)
+        if name != key:
+            if name not in data:
+                out[name] = _scaled(value, factor)
+        elif key in AS_GIVEN:
+            out[key] = value
+        elif key in NAMED and isinstance(value, dict):
+            out[key] = {body: in_system(v, system) for body, v in value.items()}
+        else:
+            out[key] = in_system(value, system)
+    return out
+
+
+def _scaled(value, factor: float):
+    if isinstance(value, dict):
+        return {k: _scaled(v, factor) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_scaled(v, factor) for v in value]
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return value * factor
+    return value
+
+
+UNIT_LABELS = {"_ft_lb": "ft-lb", "_j": "J", "_mph": "mph", "_km_h": "km/h", "_in": "in", "_m": "m", "_lb": "lb",
+               "_n": "N"}
+"""How a printout names the unit of an output key's suffix."""
+
+
+def pick(data: dict, stem: str) -> tuple[object, str]:
+    """The value of the output `stem` + its unit suffix in `data` (as `in_system` spelled
+    it: ``pick(v, "delta_v")`` finds ``delta_v_mph`` or ``delta_v_km_h``), and its unit."""
+    for suffix, label in UNIT_LABELS.items():
+        if stem + suffix in data:
+            return data[stem + suffix], label
+    raise KeyError(stem)

@@ -269,22 +269,27 @@ def _cell(value, width: int = 9, fmt: str = ".2f") -> str:
 
 
 def severity_text(table: dict) -> str:
-    """The severity table as text: vehicles, occupants, the energy audit ('-': undefined,
-    the reason in the JSON's ``<key>_note``)."""
+    """The severity table as text, in the units its keys carry (`reference.units.pick`):
+    vehicles, occupants, the energy audit ('-': undefined, the reason in the JSON's
+    ``<key>_note``)."""
     cfc = table["cfc"]
+    first = next(iter(table["vehicles"].values()), {})
+    dv_unit = units.pick(first, "delta_v")[1] if first else "mph"
+    energy = units.pick(first, "crush_energy")[1] if first else "ft-lb"
     lines = ["", f"SEVERITY (accelerations {'CFC ' + str(cfc) if cfc else 'unfiltered'}; NCHRP 350 limits: "
                  f"OIV {OIV_PREFERRED_M_S:g}/{OIV_LIMIT_M_S:g} m/s, ORA {ORA_PREFERRED_G:g}/{ORA_LIMIT_G:g} g)",
-             f"{'vehicle':>10} {'dV mph':>8} {'long':>7} {'lat':>7} {'PDOF':>6} {'clock':>5} {'EES mph':>8} "
-             f"{'crush ft-lb':>11} {'peak g':>7} {'mean g':>7} {'pulse s':>7} {'OIV x,y m/s':>12} "
-             f"{'ORA x,y g':>11} {'THIV km/h':>9} {'PHD g':>6} {'ASI':>5}"]
+             f"{'vehicle':>10} {'dV ' + dv_unit:>8} {'long':>7} {'lat':>7} {'PDOF':>6} {'clock':>5} "
+             f"{'EES ' + dv_unit:>8} {'crush ' + energy:>11} {'peak g':>7} {'mean g':>7} {'pulse s':>7} "
+             f"{'OIV x,y m/s':>12} {'ORA x,y g':>11} {'THIV km/h':>9} {'PHD g':>6} {'ASI':>5}"]
     for name, v in table["vehicles"].items():
-        dv = v["delta_v_mph"] or {"magnitude": None, "longitudinal": None, "lateral": None}
+        dv = units.pick(v, "delta_v")[0] or {"magnitude": None, "longitudinal": None, "lateral": None}
         oiv = v["oiv_m_s"] or {"longitudinal": None, "lateral": None}
         ora = v["ora_g"] or {"longitudinal": None, "lateral": None}
         lines.append(
             f"{name:>10} {_cell(dv['magnitude'], 8)} {_cell(dv['longitudinal'], 7)} {_cell(dv['lateral'], 7)} "
-            f"{_cell(v['pdof_deg'], 6, '.0f')} {_cell(v['pdof_clock'], 5, 'd')} {_cell(v['ees_mph'], 8)} "
-            f"{_cell(v['crush_energy_ft_lb'], 11, '.0f')} {_cell(v['peak_accel_g'], 7)} {_cell(v['mean_accel_g'], 7)} "
+            f"{_cell(v['pdof_deg'], 6, '.0f')} {_cell(v['pdof_clock'], 5, 'd')} {_cell(units.pick(v, 'ees')[0], 8)} "
+            f"{_cell(units.pick(v, 'crush_energy')[0], 11, '.0f')} {_cell(v['peak_accel_g'], 7)} "
+            f"{_cell(v['mean_accel_g'], 7)} "
             f"{_cell(v['pulse_duration_s'], 7, '.3f')} {_cell(oiv['longitudinal'], 5)},{_cell(oiv['lateral'], 5)} "
             f"{_cell(ora['longitudinal'], 5)},{_cell(ora['lateral'], 5)} {_cell(v['thiv_km_h'], 9, '.1f')} "
             f"{_cell(v['phd_g'], 6)} {_cell(v['asi'], 5)}")
@@ -296,9 +301,10 @@ def severity_text(table: dict) -> str:
                          f"{_cell(clip['continuous'], 18)} {_cell(clip['cumulative'], 19)}"
                          + ("" if o["clip_3ms_g"] else f"  ({o['clip_3ms_g_note']})"))
     e = table["energy_audit"]
-    lines.append("energy [ft-lb]: initial {:.0f} = final {:.0f} + crush {:.0f} + tangential {:.0f} + tires {:.0f} "
-                 "+ restraint {:.0f} + residual ({})".format(
-                     e["initial_kinetic_ft_lb"], e["final_kinetic_ft_lb"], e["crush_ft_lb"], e["tangential_ft_lb"],
-                     e["tires_ft_lb"], e["restraint_ft_lb"],
-                     "-" if e["residual_fraction"] is None else f"{e['residual_fraction']:+.3%} of the initial"))
+    energy = units.pick(e, "initial_kinetic")[1]
+    parts = [units.pick(e, k)[0] for k in ("initial_kinetic", "final_kinetic", "crush", "tangential", "tires",
+                                           "restraint")]
+    lines.append(f"energy [{energy}]: initial {{:.0f}} = final {{:.0f}} + crush {{:.0f}} + tangential {{:.0f}} + "
+                 "tires {:.0f} + restraint {:.0f} + residual ({})".format(
+                     *parts, "-" if e["residual_fraction"] is None else f"{e['residual_fraction']:+.3%} of the initial"))
     return "\n".join(lines) + "\n"

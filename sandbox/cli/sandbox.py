@@ -87,12 +87,13 @@ def run(args) -> int:
         sys.stderr.write(f"crash-sandbox sandbox: error: {result.message} Nothing was written.\n")
         return EXIT_RUN_FAILED
     result, mme = with_severity(args, result)
+    from reference import units
     from reference.severity.summary import severity_text
     from sandbox.io.writers import csv_text, json_text
 
     table = result.severity(0)
     if printout_wanted(args, targets.values()):
-        sys.stdout.write(summary_text(result) + severity_text(table))
+        sys.stdout.write(summary_text(result) + severity_text(units.in_system(table, scene.units)))
     for line in result.warnings(0, table):
         warn(line)
 

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from reference import units
 from reference.core import InputError, num
 from sandbox.world.runner import run_scene, step_count
 from sandbox.world.scene import Scene
@@ -92,14 +93,17 @@ class SceneStudy:
         ``.delta_v_lat_mph``, ``.peak_decel_g``, ``.max_crush_in`` (its most crushed face),
         ``.rest_x_in``, ``.rest_y_in``, ``.rest_heading_deg``; per occupant
         ``<name>.first_peak_lateral_g``, ``.peak_lateral_g``, ``.peak_g``,
-        ``.max_excursion_in``; then ``contacts``, ``peak_force_lb``, ``end_s``, ``at_rest``."""
+        ``.max_excursion_in``; then ``contacts``, ``peak_force_lb``, ``end_s``, ``at_rest`` -- in
+        an SI scene's units, spelled as its JSON (``.delta_v_km_h``, ``.max_crush_m``,
+        ``peak_force_n``)."""
         out = []
         for v in self.base.vehicles:
             out += [f"{v.name}.{k}" for k in ("delta_v_mph", "delta_v_long_mph", "delta_v_lat_mph", "peak_decel_g",
                                               "max_crush_in", "rest_x_in", "rest_y_in", "rest_heading_deg")]
         for o in self.base.occupants:
             out += [f"{o.name}.{k}" for k in ("first_peak_lateral_g", "peak_lateral_g", "peak_g", "max_excursion_in")]
-        return (*out, "contacts", "peak_force_lb", "end_s", "at_rest")
+        return tuple(units.output_key(k, self.base.units)[0]
+                     for k in (*out, "contacts", "peak_force_lb", "end_s", "at_rest"))
 
     def resolve(self, key: str) -> str:
         _path(self.base, key)
@@ -142,8 +146,8 @@ class SceneStudy:
         out = {key: np.full(n, np.nan) for key in self.keys}
         for i in range(n):
             scene = self.scene({k: column[i] for k, column in varied.items()})
-            summary = SandboxResult((run_scene(scene),)).summary_dict()
-            for key, value in flatten(summary).items():
+            summary = SandboxResult((run_scene(scene),)).summary_dict(system="US")
+            for key, value in units.in_system(flatten(summary), self.base.units).items():
                 out[key][i] = value
         return out
 

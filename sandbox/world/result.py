@@ -224,11 +224,14 @@ class SandboxResult(RunResult):
             "and stops what hits it within a step; the accelerations then are not the structure's"
             for t, code, (vehicle, *faces) in self.runs[i].events if code == "bottomed out" for face in faces]
 
-    def summary_dict(self, i: int = 0) -> dict:
+    def summary_dict(self, i: int = 0, system: str | None = None) -> dict:
+        """Scene i's JSON summary, in the units of `system` (default the scene's: an SI
+        scene's keys read ``delta_v_km_h``, ``max_crush_m``, ``peak_force_n``,
+        ``crush_energy_j``; `reference.units.in_system`)."""
         run = self.runs[i]
         scene = run.scene
         severity = self.severity(i)
-        return {
+        return units.in_system({
             "title": scene.title,
             "method": self.method,
             "status": run.status,
@@ -243,8 +246,9 @@ class SandboxResult(RunResult):
             "wall_contacts": list(run.wall_contacts),
             "severity": severity,
             "warnings": self.warnings(i, severity),
+            "units": system or scene.units,
             "scene": scene.as_read,
-        }
+        }, system or scene.units)
 
     # -- the CSV ----------------------------------------------------------------------
     def table(self, i: int = 0) -> dict[str, np.ndarray]:
@@ -353,31 +357,39 @@ def warnings(severity: dict) -> list[str]:
 
 
 def summary_text(result: SandboxResult, i: int = 0) -> str:
-    """A scene's run in a few lines: each vehicle, occupant and contact, and the events."""
+    """A scene's run in a few lines, in the scene's units: each vehicle, occupant and
+    contact, and the events."""
     s = result.summary_dict(i)
+    first = next(iter(s["vehicles"].values()))
+    dv_unit, length = units.pick(first, "delta_v")[1], units.pick(first, "rest_position")[1]
     lines = [f"{s['title'] or 'scene'}: {s['message']} (t = {s['end_s']:.3f} s)", "",
-             f"{'vehicle':>12} {'delta-V mph':>12} {'long.':>8} {'lat.':>8} {'peak g':>8} "
-             f"{'max crush in (face)':>22} {'rest at':>18}"]
+             f"{'vehicle':>12} {'delta-V ' + dv_unit:>12} {'long.':>8} {'lat.':>8} {'peak g':>8} "
+             f"{'max crush ' + length + ' (face)':>22} {'rest at':>18}"]
+    digits = 2 if length == "in" else 3
     for name, v in s["vehicles"].items():
-        crush = max(v["max_crush_in"].items(), key=lambda kv: kv[1])
+        dv = units.pick(v, "delta_v")[0]
+        crush = max(units.pick(v, "max_crush")[0].items(), key=lambda kv: kv[1])
         rest = "at rest" if v["at_rest"] else "moving"
-        lines.append(f"{name:>12} {v['delta_v_mph']['magnitude']:>12.2f} {v['delta_v_mph']['longitudinal']:>8.2f} "
-                     f"{v['delta_v_mph']['lateral']:>8.2f} {v['peak_decel_g']:>8.2f} "
-                     f"{crush[1]:>14.2f} ({crush[0]:>5}) "
-                     f"{rest:>7} ({v['rest_position_in'][0]:.0f}, {v['rest_position_in'][1]:.0f})")
+        x, y = units.pick(v, "rest_position")[0]
+        lines.append(f"{name:>12} {dv['magnitude']:>12.2f} {dv['longitudinal']:>8.2f} {dv['lateral']:>8.2f} "
+                     f"{v['peak_decel_g']:>8.2f} {crush[1]:>14.{digits}f} ({crush[0]:>5}) "
+                     f"{rest:>7} ({x:.{digits - 2}f}, {y:.{digits - 2}f})")
     if s["occupants"]:
-        lines += ["", f"{'occupant':>12} {'first lat. g':>13} {'peak lat. g':>12} {'peak g':>8} {'excursion in':>13}"]
+        lines += ["", f"{'occupant':>12} {'first lat. g':>13} {'peak lat. g':>12} {'peak g':>8} "
+                      f"{'excursion ' + length:>13}"]
         for name, o in s["occupants"].items():
             lines.append(f"{name:>12} {o['first_peak_lateral_g']:>13.2f} {o['peak_lateral_g']:>12.2f} "
-                         f"{o['peak_g']:>8.2f} {o['max_excursion_in']:>13.2f}")
+                         f"{o['peak_g']:>8.2f} {units.pick(o, 'max_excursion')[0]:>13.{digits}f}")
     if s["contacts"]:
-        lines += ["", f"{'contact':>8} {'bodies':>28} {'faces':>14} {'start s':>8} {'max crush in':>13} "
-                      f"{'at s':>7} {'peak force lb':>14} {'end s':>7}"]
+        force = units.pick(s["contacts"][0], "peak_force")[1]
+        lines += ["", f"{'contact':>8} {'bodies':>28} {'faces':>14} {'start s':>8} {'max crush ' + length:>13} "
+                      f"{'at s':>7} {'peak force ' + force:>14} {'end s':>7}"]
         for k, c in enumerate(s["contacts"], start=1):
             end = f"{c['end_s']:.3f}" if c["end_s"] is not None else "-"
             faces = "/".join(f or "-" for f in c["faces"])
             lines.append(f"{k:>8} {' / '.join(c['bodies']):>28} {faces:>14} {c['start_s']:>8.3f} "
-                         f"{c['max_crush_in']:>13.2f} {c['max_crush_s']:>7.3f} {c['peak_force_lb']:>14.0f} {end:>7}")
+                         f"{units.pick(c, 'max_crush')[0]:>13.{digits}f} {c['max_crush_s']:>7.3f} "
+                         f"{units.pick(c, 'peak_force')[0]:>14.0f} {end:>7}")
     lines += ["", "events: " + ", ".join(f"{e['code']} {'/'.join(e['bodies'])} {e['time_s']:.3f}"
                                         for e in s["events"]) if s["events"] else "events: none"]
     return "\n".join(lines) + "\n"

@@ -4,6 +4,7 @@ refused in one line with exit status 2 and nothing written."""
 import csv
 import io
 import json
+import re
 
 import imageio.v3 as iio
 import pytest
@@ -82,6 +83,11 @@ def test_the_json_is_strict_json_and_stdout_works(capsys):
 
 
 def si_and_us(dt=5e-4):
+    """One crash written in US and in SI units, as scenes."""
+    return tuple(Scene.from_toml(text) for text in si_and_us_text(dt))
+
+
+def si_and_us_text(dt=5e-4):
     """One crash written in US and in SI units."""
     lb, inch, mph = 1 / units.G / (1 / units.KG_PER_MASS_UNIT), units.M_PER_IN, 1 / units.IN_S_PER_KM_H
     us = f"""
@@ -127,7 +133,7 @@ kind = "pole"
 center = [{150 * inch}, {20 * inch}]
 radius = {6 * inch}
 """
-    return Scene.from_toml(us), Scene.from_toml(si)
+    return us, si
 
 
 def test_an_si_scene_is_the_same_crash():
@@ -140,6 +146,43 @@ def test_an_si_scene_is_the_same_crash():
     table = b.table()
     assert "a_x_m" in table and "a_vx_km_h" in table
     assert table["a_x_m"][-1] == pytest.approx(b.runs[0].record["a.x"][-1] * units.M_PER_IN, rel=1e-9)
+
+
+SI_OF_US = {"mph": ("km_h", 1.609344), "in": ("m", 0.0254), "lb": ("n", 4.4482216152605),
+            "ft_lb": ("j", 4.4482216152605 * 0.3048)}
+"""Each US output unit's SI spelling and factor (exact: NIST SP 811)."""
+
+
+def test_an_si_scene_outputs_in_si(capsys, tmp_path):
+    """The JSON, the printout and a sweep's columns of an SI scene are in km/h, m, N and J,
+    its keys spelled so, and each number is the US twin's times the exact factor (the runs
+    agree to about 1e-6); they were in mph, in and lb whatever the scene's units."""
+    us, si = si_and_us_text()
+    a, b = (simulate(Scene.from_toml(text)).summary_dict() for text in (us, si))
+    assert (a["units"], b["units"]) == ("US", "SI")
+    for unit, path in (("in", ("vehicles", "a", "max_crush_{}", "front")),
+                       ("mph", ("vehicles", "a", "delta_v_{}", "magnitude")),
+                       ("in", ("vehicles", "a", "rest_position_{}", 0)), ("lb", ("contacts", 0, "peak_force_{}")),
+                       ("ft_lb", ("severity", "energy_audit", "initial_kinetic_{}")),
+                       ("ft_lb", ("severity", "energy_audit", "crush_{}")),
+                       ("ft_lb", ("severity", "vehicles", "a", "crush_energy_{}")),
+                       ("mph", ("severity", "vehicles", "a", "ees_{}"))):
+        si_unit, factor = SI_OF_US[unit]
+        us_value, si_value = a, b
+        for step in path:
+            us_value = us_value[step.format(unit) if isinstance(step, str) else step]
+            si_value = si_value[step.format(si_unit) if isinstance(step, str) else step]
+        assert si_value == pytest.approx(us_value * factor, rel=1e-5), path
+    outputs = json.dumps({k: v for k, v in b.items() if k != "scene"})
+    assert not re.search(r'_(mph|in|lb|ft_lb)"', outputs)
+    scene = tmp_path / "si.toml"
+    scene.write_text(si)
+    code, out, _ = cli(capsys, "sandbox", scene)
+    assert code == 0 and "delta-V km/h" in out and "max crush m" in out and "energy [J]" in out
+    assert "mph" not in out and "ft-lb" not in out
+    code, out, _ = cli(capsys, "sweep", scene, "--grid", "vehicle.a.speed=40,50", "--quiet", "--csv", "-")
+    header = out.splitlines()[0].split(",")
+    assert code == 0 and {"a.delta_v_km_h", "a.max_crush_m", "a.rest_x_m", "peak_force_n"} <= set(header)
 
 
 def test_a_per_width_curve_reads_its_si_units():
