@@ -242,10 +242,13 @@ class ScenePainter:
         """The header's readouts at time `t` (step `k`): the time and title; each vehicle's
         speed and deepest crush; each occupant's lateral acceleration in its vehicle's frame."""
         scene, r = self.scene, self.record
+        speed, length = (units.scene_factor(q, scene.units) for q in ("speed", "length"))
+        speed_unit, length_unit = (units.scene_unit(q, scene.units) for q in ("speed", "length"))
+        digits = "5.2f" if length_unit == "in" else "5.3f"
         vehicles = [
-            f"{v.name} {number(units.mph_from_in_s(math.hypot(r[f'{v.name}.vx'][k], r[f'{v.name}.vy'][k])), '5.1f')}"
-            f" mph crush {number(max((float(d.max()) for d in dents[n].values()), default=0.0), '5.2f')} in"
-            for n, v in enumerate(scene.vehicles)]
+            f"{v.name} {number(math.hypot(r[f'{v.name}.vx'][k], r[f'{v.name}.vy'][k]) / speed, '5.1f')}"
+            f" {speed_unit} crush {number(max((float(d.max()) for d in dents[n].values()), default=0.0) / length, digits)}"
+            f" {length_unit}" for n, v in enumerate(scene.vehicles)]
         occupants = [f"{o.name} lateral {number(lateral[k], '6.2f')} g"
                      for o, lateral in zip(scene.occupants, self.lateral)]
         return [f"t = {number(t, '.3f')} s", *([scene.title] if scene.title else []), *vehicles, *occupants]
@@ -270,11 +273,11 @@ def scene_png(result: SandboxResult, i: int = 0, dpi: int = 110) -> bytes:
     t = r["t"]
     fig = figure(10.0, 9.0, dpi)
     paths, speed, accel, force = fig.subplots(2, 2).ravel()
+    per_length, per_speed, per_force = (units.scene_factor(q, scene.units) for q in ("length", "speed", "force"))
     for n, v in enumerate(scene.vehicles):
         colour = tuple(c / 255 for c in BODY_COLOURS[n % len(BODY_COLOURS)])
-        paths.plot(r[f"{v.name}.x"], r[f"{v.name}.y"], color=colour, label=v.name)
-        speed.plot(t, units.mph_from_in_s(np.hypot(r[f"{v.name}.vx"], r[f"{v.name}.vy"])), color=colour,
-                   label=v.name)
+        paths.plot(r[f"{v.name}.x"] / per_length, r[f"{v.name}.y"] / per_length, color=colour, label=v.name)
+        speed.plot(t, np.hypot(r[f"{v.name}.vx"], r[f"{v.name}.vy"]) / per_speed, color=colour, label=v.name)
         ax, ay = (result.filtered(i, a) for a in result.in_vehicle_frame(i, v.name, "a"))
         accel.plot(t, units.g_from_in_s2(ax), color=colour, label=f"{v.name} x")
         accel.plot(t, units.g_from_in_s2(ay), color=colour, ls="--", label=f"{v.name} y")
@@ -283,18 +286,19 @@ def scene_png(result: SandboxResult, i: int = 0, dpi: int = 110) -> bytes:
         accel.plot(t, units.g_from_in_s2(ay), color="0.3", ls=":", label=f"{o.name} y")
     for k, c in enumerate(run.contacts, start=1):
         h = c["history"]
-        force.plot(t[h["step"]], h["force"] / 1000, label=f"{k}: {' / '.join(c['bodies'])}")
+        force.plot(t[h["step"]], h["force"] / per_force / 1000, label=f"{k}: {' / '.join(c['bodies'])}")
     for barrier in scene.barriers:
         if barrier.kind == "pole":
-            paths.add_patch(Circle(barrier.center, barrier.radius, color="0.5"))
+            paths.add_patch(Circle(np.divide(barrier.center, per_length), barrier.radius / per_length, color="0.5"))
         else:
-            paths.plot(*zip(barrier.start, barrier.end), color="0.3", lw=3)
-    paths.set_aspect("equal")
+            paths.plot(*(np.array([barrier.start, barrier.end]).T / per_length), color="0.3", lw=3)
+    paths.set_aspect("equal", adjustable="datalim")  # a straight path keeps the panel's size
     paths.invert_yaxis()  # Y to the vehicle's right, drawn down as in the GIF
-    paths.set_title("paths of the CGs (X right, Y down) [in]", fontsize=9)
-    speed.set_title("speed [mph]", fontsize=9)
+    length, speed_unit = (units.scene_unit(q, scene.units) for q in ("length", "speed"))
+    paths.set_title(f"paths of the CGs (X right, Y down) [{length}]", fontsize=9)
+    speed.set_title(f"speed [{speed_unit}]", fontsize=9)
     accel.set_title("acceleration in the vehicle's frame [g]", fontsize=9)
-    force.set_title("crush force of each contact [kip]", fontsize=9)
+    force.set_title(f"crush force of each contact [{'kip' if scene.units == 'US' else 'kN'}]", fontsize=9)
     for ax in (paths, speed, accel, force):
         ax.grid(alpha=0.3)
         if ax.get_legend_handles_labels()[0]:

@@ -37,7 +37,7 @@ The file (independent checks write such files, so the names are fixed)::
     # front = { curve = "bumper.crush.toml" }                  # 4000 to 60000)
     # front = { curve = [[0, 0], [10, 900]], per_width = true } # lb/in of width
     # front = { A = 300, B = 90 }                             # per unit width (CRASH3)
-    # any face also: restitution = 0.15   (0 <= e < 1; default 0, the report's plastic
+    # any face also: restitution = 0.15   (0, or 0.001 <= e < 1; default 0, the report's plastic
     #                                      unloading)
     #                crushable_depth = 30 (in; default half the face-to-CG distance for
     #                                      front and rear, 0.7 of it for the sides)
@@ -506,6 +506,9 @@ class _Reader:
                 values["per_width"] = self.flag(spec, "per_width", here, default=False)
                 values["curve"] = self.curve(spec["curve"], here, per_width=values["per_width"])
             e = self.param(spec, restitution, here)
+            if 0.0 < e < MIN_RESTITUTION:
+                self.fail(here, f"restitution = {num(e)} is out of range; valid: 0 (plastic) or [{MIN_RESTITUTION:g}, 1): "
+                                "its unloading stiffness grows as 1 / e^2")
             crushable = self.number(spec, "crushable_depth", here, "length", 0.0, reach[face], hi_open=True,
                                     default=default_depth)
             out[face] = Face(law.name, values, e, crushable)
@@ -724,6 +727,9 @@ class _Reader:
 
 
 TOUCH_AREA = 1e-6
+MIN_RESTITUTION = 1e-3
+"""The smallest restitution of a face other than 0: below it the unloading line is too
+steep for any step (1e-308 made its slope infinite)."""
 MAX_PARTS = 100
 """The most vehicles, occupants or barriers a scene may have, each: the contacts are
 looked for pair by pair (100 vehicles are 4950 pairs)."""

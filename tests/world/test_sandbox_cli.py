@@ -207,6 +207,8 @@ BAD = {
     "negative length": (CAR.replace("length = 190", "length = -190"), ["length", "in", "valid range"]),
     "huge speed": (CAR.replace("speed = 20", "speed = 1e400"), ["speed"]),
     "no vehicle": ("title = 'empty'\n", ["vehicle"]),
+    "a restitution next to 0": (CAR + "crush.front = { stiffness = 4000, limit = 1e6, restitution = 1e-308 }\n",
+                                 ["restitution = 1e-308 is out of range", "0 (plastic) or [0.001, 1)"]),
     "10,000 vehicles": (CAR * 10_000, ["10000 [[vehicle]] tables", "at most 100"]),
     "101 poles": (CAR + "[[barrier]]\nkind = 'pole'\ncenter = [500.0, 0.0]\nradius = 6\n" * 101,
                   ["101 [[barrier]] tables", "at most 100"]),
