@@ -519,7 +519,7 @@ def _sandbox_contacts():
         rows.append(("NHTSA 10146 (measured force-crush, e = {:.3f})".format(m["e"]) if key == "delta_v" else "",
                      what, f(m[key] * scale, 4), f(got[key] * scale, 4), pct(got[key] / m[key] - 1)))
     face, run, average, _ = tn.campbell_case()
-    residual = run["summary"]["vehicles"]["camry"]["residual_crush_in"]["front"] * units.M_PER_IN
+    residual = run["summary"]["vehicles"]["camry"]["residual_crush_m"]["front"]  # an SI scene: m
     rows.append(("NHTSA 10146, CRASH3 A, B from its profile", "residual crush C (the profile's average) [mm]",
                  f(average * 1e3, 4), f(residual * 1e3, 4), pct(residual / average - 1, 2)))
     return list_table(("case", "quantity", "closed form / measured", "sandbox", "difference"), rows,

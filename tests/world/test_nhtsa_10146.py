@@ -99,11 +99,11 @@ def measured_curve_case() -> tuple[dict, dict]:
     points = ", ".join(f"[{c:.6f}, {f:.1f}]" for c, f in zip(crush[keep], load[keep]))
     got = crash(f"{{ curve = [{points}], restitution = {m['e']:.4f}, crushable_depth = 1.5 }}")
     summary = got["summary"]
-    dv = summary["severity"]["collisions"][0]["delta_v_mph"]["camry"]["longitudinal"]
-    return m, {"delta_v": -units.km_h_from_in_s(dv * units.IN_PER_S_PER_MPH),
-               "peak": summary["contacts"][0]["peak_force_lb"] * units.N_PER_LB,
+    # an SI scene's outputs are in km/h, N and m
+    return m, {"delta_v": -summary["severity"]["collisions"][0]["delta_v_km_h"]["camry"]["longitudinal"],
+               "peak": summary["contacts"][0]["peak_force_n"],
                "crush_t": summary["contacts"][0]["max_crush_s"],
-               "crush": summary["vehicles"]["camry"]["max_crush_in"]["front"] * units.M_PER_IN,
+               "crush": summary["vehicles"]["camry"]["max_crush_m"]["front"],
                "end": got["end"]}
 
 
@@ -144,11 +144,11 @@ def test_campbell_coefficients_from_the_profile_give_it_back():
     a, b, w = face["A"], face["B"], face["w"]
     assert average * 1000 == pytest.approx(471.8, abs=0.05)
     damage = got["summary"]["vehicles"]["camry"]
-    assert damage["residual_crush_in"]["front"] * units.M_PER_IN == pytest.approx(average, rel=2e-3)
+    assert damage["residual_crush_m"]["front"] == pytest.approx(average, rel=2e-3)
     (contact,) = got["summary"]["contacts"]
-    assert contact["residual_crush_in"][0] * units.M_PER_IN == pytest.approx(average, rel=2e-3)  # the contact's own
-    assert damage["crush_profile_in"]["front"] == pytest.approx([damage["residual_crush_in"]["front"]] * 6, rel=1e-9)
-    assert damage["max_crush_in"]["front"] * units.M_PER_IN == pytest.approx(average + a / b, rel=2e-3)
+    assert contact["residual_crush_m"][0] == pytest.approx(average, rel=2e-3)  # the contact's own
+    assert damage["crush_profile_m"]["front"] == pytest.approx([damage["residual_crush_m"]["front"]] * 6, rel=1e-9)
+    assert damage["max_crush_m"]["front"] == pytest.approx(average + a / b, rel=2e-3)
     energy = w * (a * average + b * average ** 2 / 2 + a * a / (2 * b))
     assert energy == pytest.approx(0.5 * MASS * v * v, rel=1e-9)
     assert math.isfinite(got["end"])
