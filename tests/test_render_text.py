@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from sandbox.render import gif
-from sandbox.render.gif import BACKGROUND, BODY_COLOURS, FONT, font, number, pygame, wrap
+from reference.core.formats import number
+from sandbox.render.gif import BACKGROUND, BODY_COLOURS, FONT, font, pygame, wrap
 
 
 def test_the_font_is_dejavu_shipped_with_its_licence():

@@ -36,3 +36,14 @@ def basic_number(x: float) -> str:
     if float(x).is_integer():
         return f"{int(x)}."
     return _no_leading_zero(f"{x:.6g}")
+
+
+def number(value: float, spec: str = ".2f") -> str:
+    """`value` formatted by `spec`, a value that rounds to zero written without a sign
+    ("0.00", never "-0.00"): the printouts' and the drawings' numbers.
+
+    >>> number(-0.001), number(-0.006), number(-1e-17, ">8.2f")
+    ('0.00', '-0.01', '    0.00')
+    """
+    text = format(value, spec)
+    return format(0.0, spec) if text.lstrip().startswith("-") and float(text) == 0.0 else text

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from reference import units
+from reference.core.formats import number
 from reference.severity.filters import cfc_filter
 from reference.severity.occupant import (
     FLAIL_FORWARD,
@@ -265,7 +266,7 @@ def severity(vehicles: Sequence[VehicleRecord], occupants: Sequence[OccupantReco
 
 
 def _cell(value, width: int = 9, fmt: str = ".2f") -> str:
-    return f"{'-':>{width}}" if value is None else f"{value:>{width}{fmt}}"
+    return f"{'-':>{width}}" if value is None else number(value, f">{width}{fmt}")
 
 
 def severity_text(table: dict) -> str:

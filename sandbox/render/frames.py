@@ -13,7 +13,8 @@ import numpy as np
 
 from reference.frames.analysis import FrameResult
 from sandbox.render.figure import figure, png_bytes
-from sandbox.render.gif import encode, font, indices, number, pygame, wrap
+from reference.core.formats import number
+from sandbox.render.gif import encode, font, indices, pygame, wrap
 from sandbox.render.settings import GifSettings
 
 PALETTE = {

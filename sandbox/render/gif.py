@@ -28,6 +28,7 @@ os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
 import imageio.v3 as iio  # noqa: E402
 import pygame  # noqa: E402
 
+from reference.core.formats import number  # noqa: E402
 from sandbox.render.settings import GifSettings  # noqa: E402
 
 FONT = Path(__file__).with_name("fonts") / "DejaVuSansMono.ttf"
@@ -79,13 +80,6 @@ def font(height: int, big: bool = False) -> pygame.font.Font:
     pygame.font.init()
     want = height / (17 if big else 34)
     return pygame.font.Font(FONT, max([s for s in SIZES if s <= want], default=SIZES[0]))
-
-
-def number(value: float, spec: str = ".2f") -> str:
-    """`value` formatted by `spec`, a value that rounds to zero written without a sign
-    ("0.00", never "-0.00")."""
-    text = format(value, spec)
-    return format(0.0, spec) if text.lstrip().startswith("-") and float(text) == 0.0 else text
 
 
 def wrap(items, font: pygame.font.Font, width: int, gap: str = "   ") -> list[str]:

@@ -46,7 +46,8 @@ import numpy as np
 
 from reference.core import InputError
 from sandbox.io.safety import Output, check_outputs, write_atomic
-from sandbox.render.gif import font, number, palette_surface, pygame
+from reference.core.formats import number
+from sandbox.render.gif import font, palette_surface, pygame
 from sandbox.render.side import SideImpactScene
 from sandbox.render.settings import GifSettings
 

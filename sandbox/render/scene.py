@@ -24,6 +24,7 @@ from matplotlib.patches import Circle
 from reference import units
 from reference.world.registry import TIRE_LAWS
 from sandbox.render.figure import figure, png_bytes
+from reference.core.formats import number
 from sandbox.render.gif import (
     BASE_PALETTE,
     BODY_COLOURS,
@@ -35,7 +36,6 @@ from sandbox.render.gif import (
     font,
     grid,
     label,
-    number,
     palette_frames,
     pygame,
     scale_label,

@@ -27,6 +27,7 @@ import numpy as np
 from reference import units
 from reference.side_impact import events as event_codes
 from reference.side_impact.result import SideImpactResult
+from reference.core.formats import number
 from sandbox.render.gif import (
     BASE_PALETTE,
     BODY_COLOURS,
@@ -37,7 +38,6 @@ from sandbox.render.gif import (
     font,
     grid,
     label,
-    number,
     palette_frames,
     pygame,
     scale_label,

@@ -21,7 +21,8 @@ import numpy as np
 from reference.springs.exact import linear_response
 from reference.springs.runner import SpringResult
 from sandbox.render.figure import figure, png_bytes
-from sandbox.render.gif import encode, font, frame_times, indices, number, palette_surface, pygame, wrap
+from reference.core.formats import number
+from sandbox.render.gif import encode, font, frame_times, indices, palette_surface, pygame, wrap
 from sandbox.render.settings import GifSettings
 
 PALETTE: dict[str, tuple[int, int, int]] = {

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from reference import units
+from reference.core.formats import number
 from reference.core.result import STATUS_MESSAGES, RunResult
 from reference.severity.records import into_frame
 from reference.severity.summary import (
@@ -371,9 +372,10 @@ def summary_text(result: SandboxResult, i: int = 0) -> str:
         crush = max(units.pick(v, "max_crush")[0].items(), key=lambda kv: kv[1])
         rest = "at rest" if v["at_rest"] else "moving"
         x, y = units.pick(v, "rest_position")[0]
-        lines.append(f"{name:>12} {dv['magnitude']:>12.2f} {dv['longitudinal']:>8.2f} {dv['lateral']:>8.2f} "
-                     f"{v['peak_decel_g']:>8.2f} {crush[1]:>14.{digits}f} ({crush[0]:>5}) "
-                     f"{rest:>7} ({x:.{digits - 2}f}, {y:.{digits - 2}f})")
+        lines.append(f"{name:>12} {number(dv['magnitude'], '>12.2f')} {number(dv['longitudinal'], '>8.2f')} "
+                     f"{number(dv['lateral'], '>8.2f')} {number(v['peak_decel_g'], '>8.2f')} "
+                     f"{number(crush[1], f'>14.{digits}f')} ({crush[0]:>5}) "
+                     f"{rest:>7} ({number(x, f'.{digits - 2}f')}, {number(y, f'.{digits - 2}f')})")
     if s["occupants"]:
         lines += ["", f"{'occupant':>12} {'first lat. g':>13} {'peak lat. g':>12} {'peak g':>8} "
                       f"{'excursion ' + length:>13}"]

@@ -314,3 +314,14 @@ def test_a_bad_crush_curve_file_is_named_with_its_point(capsys, tmp_path, arrays
     scene = tmp_path / "s.toml"
     scene.write_text(CAR + "crush.front = { curve = 'c.toml' }\n")
     refused(capsys, "sandbox", scene, "--quiet", words=[str(scene), "vehicle 'a' crush.front", "c.toml", *words])
+
+
+def test_the_printout_writes_no_negative_zero(capsys, tmp_path):
+    """A front into a side turned 90 deg: the struck car's longitudinal delta-V and the cars'
+    rest y round to zero from -1e-17 (the turn's round-off): 0.00, never -0.00."""
+    scene = tmp_path / "s.toml"
+    scene.write_text("[run]\nstop = 0.3\n" + CAR.replace("speed = 20", "speed = 30") + OTHER.replace(
+        "position = [300.0, 0.0]", "position = [200.0, 0.0]\nheading = 90"))
+    code, out, _ = cli(capsys, "sandbox", scene)
+    assert code == 0 and "0.00" in out
+    assert not re.search(r"-0\.0+(?![0-9])", out), out
