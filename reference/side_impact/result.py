@@ -231,7 +231,8 @@ class SideImpactResult(RunResult):
         from reference.severity.filters import cfc_filter
 
         if self.record != "steps":
-            raise InputError("--cfc filters the record at every step; this run kept only its print rows")
+            raise InputError("a CFC filter needs the record at every step (record=\"steps\"); this run kept only its "
+                             "print rows")
         h = self.histories(i)
         t = h["t"]
         dt = float(t[1] - t[0])

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import functools
+import importlib
 import math
 import re
 import sys
@@ -20,7 +21,7 @@ from collections.abc import Callable, Iterable, Sequence
 
 from reference.core import num, shown
 from reference.side_impact.deck import resolve_key
-from sandbox.io.safety import InputError, Output, Target, check_outputs, to_stdout
+from sandbox.io.safety import InputError, Output, Target, check_outputs, to_stdout, write_outputs
 
 EXIT_OK, EXIT_RUN_FAILED, EXIT_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
@@ -159,6 +160,35 @@ def write_mme(args, files) -> None:
         from sandbox.io.mme import write_folder
 
         write_folder(args.mme, files)
+
+
+def lazy(path: str) -> Callable:
+    """The function at ``module:name``, imported when it is first called: the renderers
+    import pygame and matplotlib, which a run without pictures does without."""
+    module, _, name = path.partition(":")
+    return lambda *a, **k: getattr(importlib.import_module(module), name)(*a, **k)
+
+
+def ran(command: str, result) -> bool:
+    """Whether the run succeeded; a failed one is said in one line (nothing is written)."""
+    if not result.success:
+        sys.stderr.write(f"crash-sandbox {command}: error: {result.message} Nothing was written.\n")
+    return result.success
+
+
+def write_run(args, targets: dict[str, Target], *, printout: Callable[[], str], tables: dict[str, Callable],
+              png: Callable[[], bytes] | None = None, gif: Callable[[], bytes] | None = None,
+              report: Callable[[bytes, bytes], str] | None = None) -> int:
+    """The end of every program's run: its printout (unless --quiet, or an output goes to
+    standard output), then each output asked for -- `tables` (key -> its text), the PNG,
+    the GIF and the HTML `report` (given the same PNG and GIF: each is made once) --
+    written atomically (`write_outputs`)."""
+    if printout_wanted(args, targets.values()):
+        sys.stdout.write(printout())
+    png, gif = (functools.cache(f) if f is not None else None for f in (png, gif))
+    makers = {**tables, "png": png, "gif": gif, "html": (lambda: report(png(), gif())) if report else None}
+    write_outputs([(targets[k], makers[k]) for k in targets])
+    return EXIT_OK
 
 
 def outputs(args, keys: Iterable[str]) -> list[Output]:

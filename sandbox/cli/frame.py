@@ -3,19 +3,18 @@
 from __future__ import annotations
 
 import argparse
-import functools
-import sys
 
 from sandbox.cli.common import (
-    EXIT_OK,
     EXIT_RUN_FAILED,
     add_outputs,
     checked,
     gif_settings,
+    lazy,
     number,
-    printout_wanted,
+    ran,
+    write_run,
 )
-from sandbox.io.safety import InputError, write_outputs
+from sandbox.io.safety import InputError
 
 DESCRIPTION = """\
 Limit analysis of a planar frame (Part I): the elastic-plastic, hinge-by-hinge
@@ -59,36 +58,18 @@ def run(args) -> int:
         gif.check_size(0.0, frames=FRAME_COUNT)
     targets, _ = checked(args, ("json", "csv", "png", "gif", "crush", "html"), inputs=[args.frame])
     result = analyse(frame)
-    if not result.success:
-        sys.stderr.write(f"crash-sandbox frame: error: {result.message} Nothing was written.\n")
+    if not ran("frame", result):
         return EXIT_RUN_FAILED
     from reference.frames.crush import CrushCurve
     from sandbox.io.writers import csv_text, json_text
 
-    if printout_wanted(args, targets.values()):
-        sys.stdout.write(summary_text(result))
-
-    @functools.cache  # the HTML report embeds the same picture
-    def png():
-        from sandbox.render.frames import frame_png
-
-        return frame_png(result)
-
-    @functools.cache
-    def gif_file():
-        from sandbox.render.frames import frame_gif
-
-        return frame_gif(result, gif)
-
-    def html():
-        from sandbox.render.report import frame_report
-
-        return frame_report(result, printout=summary_text(result), png=png(), gif=gif_file())
-
-    jobs = {"json": lambda: json_text(result), "csv": lambda: csv_text(result),
-            "crush": lambda: CrushCurve.from_result(result).to_toml(), "png": png, "gif": gif_file, "html": html}
-    write_outputs([(targets[k], jobs[k]) for k in targets])
-    return EXIT_OK
+    return write_run(args, targets, printout=lambda: summary_text(result),
+                     tables={"json": lambda: json_text(result), "csv": lambda: csv_text(result),
+                             "crush": lambda: CrushCurve.from_result(result).to_toml()},
+                     png=lambda: lazy("sandbox.render.frames:frame_png")(result),
+                     gif=lambda: lazy("sandbox.render.frames:frame_gif")(result, gif),
+                     report=lambda png, animation: lazy("sandbox.render.report:frame_report")(
+                         result, printout=summary_text(result), png=png, gif=animation))
 
 
 def summary_text(result) -> str:

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import functools
-import sys
 
 from sandbox.cli.common import (
     EXIT_OK,
@@ -16,13 +14,14 @@ from sandbox.cli.common import (
     check_steps,
     checked,
     gif_settings,
+    lazy,
     number,
-    printout_wanted,
+    ran,
     warner,
     with_severity,
     write_mme,
+    write_run,
 )
-from sandbox.io.safety import write_outputs
 
 DESCRIPTION = """\
 Run a scene of the open sandbox: vehicles (boxes with a crush law on each
@@ -83,8 +82,7 @@ def run(args) -> int:
     targets, _ = checked(args, ("csv", "json", "gif", "png", "html"), inputs=[args.scene])
     check_mme(args)
     result = simulate(scene, method=args.method)
-    if not result.success:
-        sys.stderr.write(f"crash-sandbox sandbox: error: {result.message} Nothing was written.\n")
+    if not ran("sandbox", result):
         return EXIT_RUN_FAILED
     result, mme = with_severity(args, result)
     from reference import units
@@ -92,30 +90,14 @@ def run(args) -> int:
     from sandbox.io.writers import csv_text, json_text
 
     table = result.severity(0)
-    if printout_wanted(args, targets.values()):
-        sys.stdout.write(summary_text(result) + severity_text(units.in_system(table, scene.units)))
     for line in result.warnings(0, table):
         warn(line)
-
-    @functools.cache  # the HTML report embeds the same picture
-    def png():
-        from sandbox.render.scene import scene_png
-
-        return scene_png(result)
-
-    @functools.cache
-    def gif_file():
-        from sandbox.render.scene import gif_bytes
-
-        return gif_bytes(result, 0, gif)
-
-    def html():
-        from sandbox.render.report import sandbox_report
-
-        return sandbox_report(result, printout=summary_text(result), png=png(), gif=gif_file(), fps=gif.fps)
-
-    jobs = {"csv": lambda: csv_text(result), "json": lambda: json_text(result), "png": png, "gif": gif_file,
-            "html": html}
-    write_outputs([(targets[k], jobs[k]) for k in targets])
+    write_run(args, targets,
+              printout=lambda: summary_text(result) + severity_text(units.in_system(table, scene.units)),
+              tables={"csv": lambda: csv_text(result), "json": lambda: json_text(result)},
+              png=lambda: lazy("sandbox.render.scene:scene_png")(result),
+              gif=lambda: lazy("sandbox.render.scene:gif_bytes")(result, 0, gif),
+              report=lambda png, animation: lazy("sandbox.render.report:sandbox_report")(
+                  result, printout=summary_text(result), png=png, gif=animation, fps=gif.fps))
     write_mme(args, mme)
     return EXIT_OK

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import functools
-import sys
 
 from reference.side_impact import APPENDIX_A, MODES
 from reference.side_impact.deck import field_table
@@ -19,16 +17,18 @@ from sandbox.cli.common import (
     check_cfc,
     check_mme,
     check_steps,
+    changed_deck,
     checked,
     chosen_method,
-    changed_deck,
     gif_settings,
-    printout_wanted,
+    lazy,
+    ran,
     warner,
     with_severity,
     write_mme,
+    write_run,
 )
-from sandbox.io.safety import InputError, write_outputs
+from sandbox.io.safety import InputError
 
 DESCRIPTION = """\
 Run the side-impact program of Part III (CTDV) on a deck and print the
@@ -134,38 +134,21 @@ def run(args) -> int:
     from reference.side_impact import simulate
 
     result = simulate(deck, mode=args.mode, method=method, options=options, record="steps")
-    if not result.success:
-        sys.stderr.write(f"crash-sandbox side: error: {result.message} Nothing was written.\n")
+    if not ran("side", result):
         return EXIT_RUN_FAILED
     result, mme = with_severity(args, result)
     from reference.severity.summary import severity_text
     from reference.side_impact.printout import report_text
     from sandbox.io.writers import csv_text, json_text
 
-    if printout_wanted(args, targets.values()):
-        sys.stdout.write(report_text(result) + severity_text(result.severity(0)["severity"]))
     name = args.deck or "Appendix A"
-
-    @functools.cache  # the HTML report embeds the same picture
-    def png():
-        from sandbox.render.plots import side_impact_png
-
-        return side_impact_png([("", result, 0)], title=f"{name}  ({result.mode}, {result.method})")
-
-    @functools.cache
-    def gif_file():
-        from sandbox.render.side import gif_bytes
-
-        return gif_bytes(result, 0, gif)
-
-    def html():
-        from sandbox.render.report import side_report
-
-        return side_report(result, title=f"{name}: side impact", printout=report_text(result), png=png(),
-                           gif=gif_file(), fps=gif.fps)
-
-    jobs = {"csv": lambda: csv_text(result), "json": lambda: json_text(result), "png": png, "gif": gif_file,
-            "html": html}
-    write_outputs([(targets[k], jobs[k]) for k in targets])
+    write_run(args, targets, printout=lambda: report_text(result) + severity_text(result.severity(0)["severity"]),
+              tables={"csv": lambda: csv_text(result), "json": lambda: json_text(result)},
+              png=lambda: lazy("sandbox.render.plots:side_impact_png")(
+                  [("", result, 0)], title=f"{name}  ({result.mode}, {result.method})"),
+              gif=lambda: lazy("sandbox.render.side:gif_bytes")(result, 0, gif),
+              report=lambda png, animation: lazy("sandbox.render.report:side_report")(
+                  result, title=f"{name}: side impact", printout=report_text(result), png=png, gif=animation,
+                  fps=gif.fps))
     write_mme(args, mme)
     return EXIT_OK

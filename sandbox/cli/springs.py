@@ -3,12 +3,9 @@
 from __future__ import annotations
 
 import argparse
-import functools
-import sys
 import warnings
 
 from sandbox.cli.common import (
-    EXIT_OK,
     EXIT_RUN_FAILED,
     add_method_arguments,
     add_outputs,
@@ -16,10 +13,12 @@ from sandbox.cli.common import (
     checked,
     chosen_method,
     gif_settings,
-    printout_wanted,
+    lazy,
+    ran,
     warner,
+    write_run,
 )
-from sandbox.io.safety import InputError, write_outputs
+from sandbox.io.safety import InputError
 
 DESCRIPTION = """\
 Run the lumped-mass, nonlinear-spring program of Part II (RMN12) on a deck
@@ -106,35 +105,16 @@ def run(args) -> int:
     from reference.springs import simulate
 
     result = simulate(deck, method=method, record=record)
-    if not result.success:
-        sys.stderr.write(f"crash-sandbox springs: error: {result.message} Nothing was written.\n")
+    if not ran("springs", result):
         return EXIT_RUN_FAILED
     rows = result if args.every_step or not every else result.every(deck.print_every)
     from reference.springs.printout import report_text
     from sandbox.io.writers import csv_text, json_text
 
-    if printout_wanted(args, targets.values()):
-        sys.stdout.write(report_text(rows))
     title = deck.title or args.deck
-
-    @functools.cache  # the HTML report embeds the same picture
-    def png():
-        from sandbox.render.springs import springs_png
-
-        return springs_png(result, title=title)
-
-    @functools.cache
-    def gif_file():
-        from sandbox.render.springs import gif_bytes
-
-        return gif_bytes(result, 0, gif)
-
-    def html():
-        from sandbox.render.report import springs_report
-
-        return springs_report(result, title=title, printout=report_text(rows), png=png(), gif=gif_file(), fps=gif.fps)
-
-    jobs = {"csv": lambda: csv_text(rows), "json": lambda: json_text(result), "png": png, "gif": gif_file,
-            "html": html}
-    write_outputs([(targets[k], jobs[k]) for k in targets])
-    return EXIT_OK
+    return write_run(args, targets, printout=lambda: report_text(rows),
+                     tables={"csv": lambda: csv_text(rows), "json": lambda: json_text(result)},
+                     png=lambda: lazy("sandbox.render.springs:springs_png")(result, title=title),
+                     gif=lambda: lazy("sandbox.render.springs:gif_bytes")(result, 0, gif),
+                     report=lambda png, animation: lazy("sandbox.render.report:springs_report")(
+                         result, title=title, printout=report_text(rows), png=png, gif=animation, fps=gif.fps))
