@@ -44,6 +44,8 @@ RECORD_MODES = ("print", "steps", "summary")
 """print: print-period rows and event lines (the report's tables); steps:
 every step (code events.STEP between print lines) and the event lines;
 summary: no rows, only events and peaks."""
+SEVERITY_NOTE = "the severity metrics need the record at every step (record='steps'; the command line records it)"
+"""Why a run recorded at its print rows has no severity table."""
 
 
 @dataclass(frozen=True)
@@ -268,19 +270,19 @@ class SideImpactResult(RunResult):
             "status": int(self.status[i]),
             "message": STATUS_MESSAGES[int(self.status[i])],
             **self.extras[i],
-            **self.severity(i),
+            "severity": self.severity(i),
+            **({} if self.record == "steps" else {"severity_note": SEVERITY_NOTE}),
             "deck": self.deck(i).as_dict(),
         }
 
-    def severity(self, i: int = 0) -> dict:
-        """``{"severity": ...}`` of scenario i (`reference.severity.summary`), or None and the
-        reason where the run was not recorded at every step."""
+    def severity(self, i: int = 0) -> dict | None:
+        """The severity table of scenario i (`reference.severity.summary`), as every result
+        gives it; None where the run was not recorded at every step (`SEVERITY_NOTE`)."""
         from reference.severity.summary import severity
 
         if self.record != "steps":
-            return {"severity": None, "severity_note": "the severity metrics need the record at every step "
-                                                       "(record='steps'; the command line records it)"}
-        return {"severity": severity(*self.severity_records(i), cfc=self.cfc, flail=self.flail)}
+            return None
+        return severity(*self.severity_records(i), cfc=self.cfc, flail=self.flail)
 
     def severity_records(self, i: int = 0):
         """(vehicles, occupants, energy) of scenario i (`reference.side_impact.severity`)."""

@@ -142,7 +142,7 @@ def run(args) -> int:
     from sandbox.io.writers import csv_text, json_text
 
     name = args.deck or "Appendix A"
-    write_run(args, targets, printout=lambda: report_text(result) + severity_text(result.severity(0)["severity"]),
+    write_run(args, targets, printout=lambda: report_text(result) + severity_text(result.severity(0)),
               tables={"csv": lambda: csv_text(result), "json": lambda: json_text(result)},
               png=lambda: lazy("sandbox.render.plots:side_impact_png")(
                   [("", result, 0)], title=f"{name}  ({result.mode}, {result.method})"),
