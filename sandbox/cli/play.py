@@ -4,6 +4,7 @@ scrubbed; a scene's vehicles moved and turned at t = 0 and run again."""
 from __future__ import annotations
 
 import argparse
+import functools
 import os
 import sys
 import time
@@ -109,8 +110,8 @@ def run(args) -> int:
 
     if driver is None:
         os.environ.pop("SDL_VIDEODRIVER", None)
-    player = live.Player(source, size=(width, height), speed=speed, name=name, write=args.write,
-                         paused=args.paused, side=side)
+    player = live.Player(source, run=functools.partial(run_source, side=side), size=(width, height), speed=speed,
+                         name=name, write=args.write, paused=args.paused)
     try:
         window = live.Window(player)
     except live.pygame.error as exc:
@@ -135,3 +136,15 @@ def no_window(reason: str) -> int:
     sys.stderr.write(f"crash-sandbox play: error: cannot open a window ({reason}); set DISPLAY, or run "
                      "under xvfb-run (SDL_VIDEODRIVER=dummy plays it unseen)\n")
     return EXIT_RUN_FAILED
+
+
+def run_source(source, stop: float | None = None, *, side: dict | None = None):
+    """The whole run the live window plays: a scene's (to `stop` [s] if given), or a
+    deck's with the side program's keywords `side` (mode, method, options)."""
+    if side is None:
+        from sandbox.world import simulate
+
+        return simulate(source if stop is None else source.with_run(stop=stop))
+    from reference.side_impact import simulate
+
+    return simulate(source, record="steps", **side)

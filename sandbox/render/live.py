@@ -82,18 +82,20 @@ class Player:
         Where w writes the edited scene (default ``<name>.edited.toml`` in `save_dir`).
     paused : bool
         Start paused at t = 0.
-    side : dict, optional
-        Keywords of `reference.side_impact.simulate` (mode, method, options) for a deck.
+    run : callable
+        ``run(source, stop=None)``: the whole run of a scene or deck (to `stop` [s] if
+        given), as `sandbox.cli.play.run_source`; the window plays results, it steps no
+        physics.
     """
 
-    def __init__(self, source, *, size=(640, 480), speed: float = 1.0, name: str = "run",
+    def __init__(self, source, *, run, size=(640, 480), speed: float = 1.0, name: str = "run",
                  save_dir: str | os.PathLike = ".", write: str | os.PathLike | None = None,
-                 paused: bool = False, side: dict | None = None):
+                 paused: bool = False):
         from sandbox.world.scene import Scene
 
         self.scene = source if isinstance(source, Scene) else None
         self.deck = None if self.scene else source
-        self.side = dict(side or {})
+        self.run = run
         self.size = (int(size[0]), int(size[1]))
         self.settings = GifSettings(width=self.size[0], height=self.size[1] - BAR)
         self.speed = float(speed)
@@ -119,14 +121,7 @@ class Player:
     # -- the run --------------------------------------------------------------------
     def _simulate(self, stop: float | None = None):
         """The whole run of the scene or deck (of the scene to `stop` if given)."""
-        if self.scene is not None:
-            from sandbox.world import simulate
-
-            result = simulate(self.scene if stop is None else self.scene.with_run(stop=stop))
-        else:
-            from reference.side_impact import simulate
-
-            result = simulate(self.deck, record="steps", **self.side)
+        result = self.run(self.scene if self.scene is not None else self.deck, stop)
         if not result.success:
             self.message = f"the run stopped early: {result.message}"
         return result

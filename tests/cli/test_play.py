@@ -2,6 +2,7 @@
 pygame events, read back from the window; one run of the command line that quits on its
 own; the edited scene's TOML; bad input."""
 
+import functools
 import math
 import os
 import shutil
@@ -67,9 +68,11 @@ def display(xvfb):
 
 
 def window(source, **kwargs):
+    from sandbox.cli.play import run_source
     from sandbox.render import live
 
-    w = live.Window(live.Player(source, **kwargs))
+    side = None if isinstance(source, Scene) else {}
+    w = live.Window(live.Player(source, run=functools.partial(run_source, side=side), **kwargs))
     w.tick(0.0)
     return w
 
