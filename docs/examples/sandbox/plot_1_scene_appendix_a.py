@@ -15,26 +15,14 @@ The scene file is ``scenarios/sandbox/appendix_a.toml``; from the command line::
     crash-sandbox sandbox scenarios/sandbox/appendix_a.toml --json appendix_a.json --gif appendix_a.gif --png appendix_a.png
 """
 
-from pathlib import Path
+from sandbox.io.scripts import gallery_scene
 
-from sandbox.io.load import load_scene
-from sandbox.render.scene import gif_bytes, scene_png
-from sandbox.render.settings import GifSettings
-from sandbox.world import simulate, summary_text
-
-ROOT = next(p for p in (Path.cwd(), *Path.cwd().parents) if (p / "scenarios").is_dir())  # the checkout
-scene = load_scene(ROOT / "scenarios" / "sandbox" / "appendix_a.toml")
-result = simulate(scene)
-print(summary_text(result))
+scene, result = gallery_scene("appendix_a", fps=200, speed=0.1)
 
 # %%
-# The top view, to scale (200 frames per simulated second played at 0.1x): each vehicle with its crush drawn as a dent
-# on the face that took it, the marks of sliding wheels, the occupants in their
-# compartments, the time and every vehicle's speed.
-Path("appendix_a.gif").write_bytes(gif_bytes(result, settings=GifSettings(width=400, height=300, fps=200, speed=0.1)))
-
-# %%
-# The time histories: paths, accelerations and contact forces.
-Path("appendix_a.png").write_bytes(scene_png(result, dpi=80))
+# Above, the top view to scale (200 frames per simulated second played at 0.1x): each
+# vehicle with its crush drawn as a dent on the face that took it, the marks of sliding
+# wheels, the occupants in their compartments, the time and every vehicle's speed; then
+# the time histories: paths, accelerations and contact forces.
 
 # sphinx_gallery_thumbnail_number = 2

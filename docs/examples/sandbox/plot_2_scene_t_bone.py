@@ -13,26 +13,14 @@ The scene file is ``scenarios/sandbox/t_bone.toml``; from the command line::
     crash-sandbox sandbox scenarios/sandbox/t_bone.toml --json t_bone.json --gif t_bone.gif --png t_bone.png
 """
 
-from pathlib import Path
+from sandbox.io.scripts import gallery_scene
 
-from sandbox.io.load import load_scene
-from sandbox.render.scene import gif_bytes, scene_png
-from sandbox.render.settings import GifSettings
-from sandbox.world import simulate, summary_text
-
-ROOT = next(p for p in (Path.cwd(), *Path.cwd().parents) if (p / "scenarios").is_dir())  # the checkout
-scene = load_scene(ROOT / "scenarios" / "sandbox" / "t_bone.toml")
-result = simulate(scene)
-print(summary_text(result))
+scene, result = gallery_scene("t_bone", fps=20, speed=0.5)
 
 # %%
-# The top view, to scale (20 frames per simulated second at half speed): each vehicle with its crush drawn as a dent
-# on the face that took it, the marks of sliding wheels, the occupants in their
-# compartments, the time and every vehicle's speed.
-Path("t_bone.gif").write_bytes(gif_bytes(result, settings=GifSettings(width=400, height=300, fps=20, speed=0.5)))
-
-# %%
-# The time histories: paths, accelerations and contact forces.
-Path("t_bone.png").write_bytes(scene_png(result, dpi=80))
+# Above, the top view to scale (20 frames per simulated second at half speed): each
+# vehicle with its crush drawn as a dent on the face that took it, the marks of sliding
+# wheels, the occupants in their compartments, the time and every vehicle's speed; then
+# the time histories: paths, accelerations and contact forces.
 
 # sphinx_gallery_thumbnail_number = 2

@@ -12,26 +12,14 @@ The scene file is ``scenarios/sandbox/offset_frontal.toml``; from the command li
     crash-sandbox sandbox scenarios/sandbox/offset_frontal.toml --json offset_frontal.json --gif offset_frontal.gif --png offset_frontal.png
 """
 
-from pathlib import Path
+from sandbox.io.scripts import gallery_scene
 
-from sandbox.io.load import load_scene
-from sandbox.render.scene import gif_bytes, scene_png
-from sandbox.render.settings import GifSettings
-from sandbox.world import simulate, summary_text
-
-ROOT = next(p for p in (Path.cwd(), *Path.cwd().parents) if (p / "scenarios").is_dir())  # the checkout
-scene = load_scene(ROOT / "scenarios" / "sandbox" / "offset_frontal.toml")
-result = simulate(scene)
-print(summary_text(result))
+scene, result = gallery_scene("offset_frontal", fps=50, speed=0.25)
 
 # %%
-# The top view, to scale (50 frames per simulated second at 0.25x): each vehicle with its crush drawn as a dent
-# on the face that took it, the marks of sliding wheels, the occupants in their
-# compartments, the time and every vehicle's speed.
-Path("offset_frontal.gif").write_bytes(gif_bytes(result, settings=GifSettings(width=400, height=300, fps=50, speed=0.25)))
-
-# %%
-# The time histories: paths, accelerations and contact forces.
-Path("offset_frontal.png").write_bytes(scene_png(result, dpi=80))
+# Above, the top view to scale (50 frames per simulated second at 0.25x): each vehicle
+# with its crush drawn as a dent on the face that took it, the marks of sliding wheels,
+# the occupants in their compartments, the time and every vehicle's speed; then the time
+# histories: paths, accelerations and contact forces.
 
 # sphinx_gallery_thumbnail_number = 2
