@@ -70,8 +70,8 @@ def page(html, name):
 def test_index_links_every_part(html):
     text = page(html, "index.html")
     for target in ("getting_started.html", "guide/side_impact.html", "guide/springs.html", "guide/frames.html",
-                   "guide/sandbox.html", "guide/severity.html", "quirks.html", "validation.html",
-                   "auto_examples/index.html", "api.html"):
+                   "guide/sandbox.html", "guide/severity.html", "guide/extending.html", "quirks.html",
+                   "validation.html", "auto_examples/index.html", "api.html"):
         assert f'href="{target}' in text, target
 
 
