@@ -18,6 +18,7 @@ import numpy as np
 from reference.side_impact.fields import FIELDS, INDEX
 from reference.side_impact.result import SideImpactResult
 from sandbox.render.figure import figure, png_bytes
+from sandbox.render.html import label
 from sandbox.render.plots import curves, side_impact_png
 from sandbox.study.sweep import SweepResult
 
@@ -55,7 +56,8 @@ MAX_POINTS = 20_000
 
 def sweep_png(result: SweepResult, keys: Sequence[str], title: str = "", dpi: int = 110) -> bytes:
     """Each output of `keys` against the first varied input (one input), or over the first
-    two inputs coloured by the output (a response surface of a grid, a scatter of samples)."""
+    two inputs coloured by the output (a response surface of a grid, a scatter of samples);
+    the outputs labelled with their units as the HTML report labels them."""
     names = list(result.inputs)
     stride = max(1, -(-len(result) // MAX_POINTS))
     pick = slice(None, None, stride)
@@ -68,7 +70,7 @@ def sweep_png(result: SweepResult, keys: Sequence[str], title: str = "", dpi: in
         y = result.outputs[key][pick]
         if len(names) == 1:
             ax.plot(x, y, ".", ms=3 if len(x) > 500 else 6)
-            ax.set_ylabel(key)
+            ax.set_ylabel(label(key))
         elif grid is not None:
             xs, ys, ix, iy = grid
             surface = np.full((len(ys), len(xs)), np.nan)
@@ -77,12 +79,12 @@ def sweep_png(result: SweepResult, keys: Sequence[str], title: str = "", dpi: in
             if min(len(xs), len(ys)) >= 3 and np.isfinite(surface).all():
                 lines = ax.contour(xs, ys, surface, colors="white", linewidths=0.7)
                 ax.clabel(lines, fontsize=7)
-            fig.colorbar(mesh, ax=ax, label=key)
+            fig.colorbar(mesh, ax=ax, label=label(key))
             ax.set_ylabel(_axis_label(names[1]))
         else:
             points = ax.scatter(x, result.inputs[names[1]][pick], c=y, s=8 if len(x) > 2000 else 30,
                                 marker="s", cmap="viridis")
-            fig.colorbar(points, ax=ax, label=key)
+            fig.colorbar(points, ax=ax, label=label(key))
             ax.set_ylabel(_axis_label(names[1]))
         if not np.isfinite(result.outputs[key]).any():
             ax.text(0.5, 0.5, f"{key} is undefined in every run", transform=ax.transAxes,

@@ -109,3 +109,15 @@ def test_a_scene_sweep_too_long_is_refused_with_its_estimate(capsys, braking_fil
         sweep.run(study, sweep.grid_runs([sweep.parse_grid("vehicle.car.speed=20:30:5", study)]), limit_s=1e-6)
     assert len(sweep.run(study, sweep.grid_runs([sweep.parse_grid("vehicle.car.speed=20,30", study)]),
                          limit_s=1e-6)) == 2  # two runs: nothing to estimate
+
+
+def test_the_sweep_plot_labels_outputs_with_their_units(monkeypatch):
+    """An output's axis reads as the HTML report labels it, unit included ("car: rest x
+    [in]"), not as its key."""
+    from sandbox.render import study as render
+
+    study = SceneStudy(Scene.from_toml(BRAKING))
+    result = sweep.run(study, sweep.grid_runs([sweep.parse_grid("vehicle.car.speed=20,30", study)]))
+    monkeypatch.setattr(render, "png_bytes", lambda fig: fig)
+    fig = render.sweep_png(result, ["car.rest_x_in"])
+    assert fig.axes[0].get_ylabel() == "car: rest x [in]"
