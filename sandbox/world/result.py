@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from reference import units
+from reference.core import num
 from reference.core.formats import number
 from reference.core.result import STATUS_MESSAGES, RunResult
 from reference.severity.records import into_frame
@@ -218,12 +219,35 @@ class SandboxResult(RunResult):
         }
 
     def warnings(self, i: int = 0, severity: dict | None = None) -> list[str]:
-        """What scene i's numbers should not be trusted for, one line each (`warnings`, and
-        every face that bottomed out)."""
-        return warnings(severity or self.severity(i)) + [
+        """What scene i's numbers should not be trusted for, one line each (`warnings`, every
+        face that bottomed out, every occupant still ringing on its restraint)."""
+        severity = severity or self.severity(i)
+        return warnings(severity) + [
             f"{vehicle} {face} bottomed out at {t:.4f} s: past its crushable depth the structure is rigid "
             "and stops what hits it within a step; the accelerations then are not the structure's"
-            for t, code, (vehicle, *faces) in self.runs[i].events if code == "bottomed out" for face in faces]
+            for t, code, (vehicle, *faces) in self.runs[i].events if code == "bottomed out" for face in faces
+        ] + self._ringing(i, severity)
+
+    def _ringing(self, i: int, severity: dict) -> list[str]:
+        """An occupant whose acceleration still exceeds `RINGING_G` more than `RINGING_AFTER_S`
+        after its vehicle's first impact ended: an undamped restraint (the report's law,
+        damping = 0) springs back and forth, and its peaks may be that, not the crash's."""
+        run = self.runs[i]
+        t = run.record["t"]
+        out = []
+        for o in run.scene.occupants:
+            ends = [c["end_s"] for c in severity["collisions"]
+                    if o.vehicle in c["bodies"] and c["kind"] == "impact" and c["end_s"] is not None]
+            if not ends:
+                continue
+            late = t > min(ends) + RINGING_AFTER_S
+            g = units.g_from_in_s2(np.hypot(*self.occupant_in_vehicle_frame(i, o)))
+            if late.any() and g[late].max() > RINGING_G:
+                k = int(np.flatnonzero(late)[np.argmax(g[late])])
+                out.append(f"occupant {o.name!r} is at {g[k]:.1f} g at {t[k]:.3f} s, {t[k] - min(ends):.2f} s after "
+                           f"its vehicle's impact ended: its restraint (damping = {num(o.restraint_damping)} lb-s/in) "
+                           "rings, and its peaks may be that, not the crash's; give restraint.damping")
+        return out
 
     def summary_dict(self, i: int = 0, system: str | None = None) -> dict:
         """Scene i's JSON summary, in the units of `system` (default the scene's: an SI
@@ -310,6 +334,9 @@ left to its right across the front and the rear, from rear to front along the si
 ENERGY_WARNING = 0.02
 """An energy audit whose residual exceeds this share of the initial kinetic energy is
 reported in the run's warnings."""
+RINGING_G, RINGING_AFTER_S = 5.0, 0.3
+"""An occupant above 5 g more than 0.3 s after its vehicle's first impact ended is reported
+as ringing on its restraint (an impact's pulse lasts about 0.1 s)."""
 
 
 def face_damage(damage, face, name: str) -> dict:

@@ -300,3 +300,21 @@ def test_narrow_strips_against_wide_ones_all_take_the_crush():
     side = vehicles["struck"]["crush_profile_in"]["right"]
     assert front == pytest.approx([expected] * 6, rel=0.01)
     assert side[1:5] == pytest.approx([expected] * 4, rel=0.01)
+
+
+def test_an_occupant_ringing_on_an_undamped_restraint_is_warned():
+    """A car into a wall, its occupant on the report's undamped restraint (k = 1000 lb/in):
+    a spring-mass without damping keeps the amplitude the impact gave it, so the occupant is
+    still far above 5 g a second later -- said in the warnings.  Critically damped
+    (c = 2 sqrt(k m)) it is still within 0.3 s of the impact's end: no warning."""
+    k, m = 1000.0, 150.0 / 386.4
+    warnings = []
+    for c in (0.0, 2 * math.sqrt(k * m)):
+        body = car(speed=30.0, x=-200.0) + wall(0.0) + (
+            '[[occupant]]\nvehicle = "car"\nposition = [0.0, 0.0]\nweight = 150\n'
+            f"restraint = {{ stiffness = {k}, limit = 1e6, damping = {c} }}\n"
+            "compartment = { rear = 6, front = 18, left = 10, right = 10 }\n")
+        warnings.append([w for w in simulate(scene(body, dt=1e-4, stop=1.5)).summary_dict()["warnings"]
+                         if "rings" in w])
+    assert len(warnings[0]) == 1 and "occupant 'occupant'" in warnings[0][0], warnings
+    assert warnings[1] == []
