@@ -88,7 +88,8 @@ def text_value(value: object, key: str) -> str:
     if not isinstance(value, str):
         raise DeckError(f"{key} = {shown(value)} is not a string")
     if len(value) > MAX_TEXT or "\n" in value or "\r" in value:
-        raise DeckError(f"{key} = {shown(value)} is {len(value)} characters, {len(value.splitlines())} line(s); "
+        start = repr(value[:20]) + ("..." if len(value) > 20 else "")
+        raise DeckError(f"{key} = {start} is {len(value)} characters, {len(value.splitlines())} line(s); "
                         f"valid: one line of at most {MAX_TEXT} characters")
     return value
 
