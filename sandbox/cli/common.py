@@ -137,21 +137,21 @@ def with_severity(args, result):
 
     from reference.severity.filters import MIN_SAMPLES
 
-    if getattr(args, "cfc", None):
-        samples = len(result.severity_records(0)[0][0].t)
-        if samples < MIN_SAMPLES:
-            raise InputError(f"--cfc {args.cfc}: the run's record has {samples} sample{'s' * (samples != 1)} "
-                             f"(it ended at once); a filter needs at least {MIN_SAMPLES}: run it without --cfc")
-
-    if getattr(args, "cfc", None) or getattr(args, "flail_space", "standard") != "standard":
-        result = dataclasses.replace(result, cfc=args.cfc, flail=args.flail_space)
+    cfc, mme = getattr(args, "cfc", None), getattr(args, "mme", None)
+    records = result.severity_records(0) if cfc or mme else None  # built once, for both
+    if cfc and len(records[0][0].t) < MIN_SAMPLES:
+        samples = len(records[0][0].t)
+        raise InputError(f"--cfc {cfc}: the run's record has {samples} sample{'s' * (samples != 1)} "
+                         f"(it ended at once); a filter needs at least {MIN_SAMPLES}: run it without --cfc")
+    if cfc or getattr(args, "flail_space", "standard") != "standard":
+        result = dataclasses.replace(result, cfc=cfc, flail=args.flail_space)
     files = None
-    if getattr(args, "mme", None):
+    if mme:
         from sandbox.io.mme import data_set
 
-        vehicles, occupants, _ = result.severity_records(0)
-        title = result.summary_dict(0).get("title", "") if hasattr(result, "runs") else "side impact"
-        files = data_set(vehicles, occupants, title=title, cfc=result.cfc)
+        vehicles, occupants, _ = records
+        title = result.runs[0].scene.title if hasattr(result, "runs") else "side impact"
+        files = data_set(vehicles, occupants, title=title, cfc=cfc)
     return result, files
 
 
