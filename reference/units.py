@@ -179,8 +179,9 @@ OUTPUT_SUFFIXES = {
 unit: the outputs are worked out in mph, in, lb and ft-lb, and an SI scene's read in km/h,
 m, N and J (``delta_v_mph`` is ``delta_v_km_h``, ``max_crush_in`` is ``max_crush_m``).  The
 suffixes that are the same in both (``_s``, ``_deg``, ``_g``, ``_m_s``, ``_km_h``) stay."""
-NAMED = frozenset({"vehicles", "occupants"})
-"""Output keys whose keys are the bodies' names, never converted."""
+NAMED = frozenset({"vehicles", "occupants", "pdof_deg"})
+"""Output keys whose keys are the bodies' names, never converted (a collision's PDOF is
+by body too: ``{"car_in": 30.0}`` must not read ``{"car_m": 0.762}``)."""
 AS_GIVEN = frozenset({"scene"})
 """Output keys that echo the input as given (already in its units), never converted."""
 

@@ -82,14 +82,16 @@ MAX_TEXT = 200
 printouts, plots and animations."""
 
 
-def text_value(value: object, key: str) -> str:
+def text_value(value: object, key: str, source: str = "") -> str:
     """A free-text input (a title, the units' note) checked: a string of at most
-    `MAX_TEXT` characters on one line; else a `DeckError` naming `key`."""
+    `MAX_TEXT` characters on one line; else a `DeckError` naming the input's `source` and
+    `key`."""
+    where = f"{source}: {key}" if source else key
     if not isinstance(value, str):
-        raise DeckError(f"{key} = {shown(value)} is not a string")
+        raise DeckError(f"{where} = {shown(value)} is not a string")
     if len(value) > MAX_TEXT or "\n" in value or "\r" in value:
         start = repr(value[:20]) + ("..." if len(value) > 20 else "")
-        raise DeckError(f"{key} = {start} is {len(value)} characters, {len(value.splitlines())} line(s); "
+        raise DeckError(f"{where} = {start} is {len(value)} characters, {len(value.splitlines())} line(s); "
                         f"valid: one line of at most {MAX_TEXT} characters")
     return value
 

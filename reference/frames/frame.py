@@ -123,10 +123,7 @@ class Frame:
         if not isinstance(control, Mapping) or set(control) != {"node", "dof"}:
             raise DeckError(f"{source}: [control] needs node and dof (one of {', '.join(DOFS)})")
         control = _entry(control, source, "control", ("node", "dof"), ())
-        try:
-            units, title = (text_value(data.get(key, ""), key) for key in ("units", "title"))
-        except DeckError as exc:
-            raise DeckError(f"{source}: {exc}") from None
+        units, title = (text_value(data.get(key, ""), key, source) for key in ("units", "title"))
         return cls(nodes, members, supports, loads, (control["node"], control["dof"]), units=units, title=title)
 
     def to_toml(self) -> str:

@@ -241,7 +241,8 @@ class SpringDeck:
             springs=tuple(NetworkSpring(s["id"], s["from"], s["to"], s["rate"], s["yield"], s.get("delay", 0.0))
                           for s in springs),
             forces=tuple(_force(f, source) for f in forces),
-            title=_text(data, "title", source), units=_text(data, "units", source))
+            title=text_value(data.get("title", ""), "title", source),
+            units=text_value(data.get("units", ""), "units", source))
 
     def to_toml(self) -> str:
         """The deck as TOML."""
@@ -258,13 +259,6 @@ class SpringDeck:
             out += ([f"time = {list(f.time)!r}", f"value = {list(f.value)!r}"] if f.time
                     else [f"value = {f.value[0]!r}"])
         return "\n".join(out) + "\n"
-
-
-def _text(data: Mapping, key: str, source: str) -> str:
-    try:
-        return text_value(data.get(key, ""), key)
-    except DeckError as exc:
-        raise DeckError(f"{source}: {exc}") from None
 
 
 def _values_per_line(values: Sequence[tuple[float, int]]) -> list[tuple[int, int]]:

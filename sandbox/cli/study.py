@@ -14,7 +14,6 @@ from reference.side_impact.modes import DEFAULT_MODE
 from sandbox.cli.common import EXIT_OK, add_outputs, checked, printout_wanted
 from sandbox.io.safety import (
     FORMAT_TAG,
-    InputError,
     Output,
     check_outputs,
     check_output_folder,

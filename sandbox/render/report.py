@@ -95,7 +95,8 @@ def severity_sections(severity: dict | None, note: str | None = None) -> list[Se
     out.append(Section("Energy audit", html.table(["term", "value"], ((html.label(k), v) for k, v in audit.items()),
                                                   keys=1)
                        + '<p class="note">initial kinetic = final kinetic + crush + tangential + tires + restraint '
-                         "+ residual; the residual is the integration's error, first order in dt.</p>"))
+                         "+ residual; the residual is the integration's error (first order in dt), or an occupant's impacts "
+                         "on physical compartment walls.</p>"))
     return out
 
 
@@ -196,7 +197,8 @@ def key_results(summary: dict) -> str:
     residual = severity["energy_audit"].get("residual_fraction")
     if residual is not None:
         body += (f'<p class="note">Energy audit: {html.number(100 * residual)} % of the initial kinetic energy is not '
-                 "accounted for by the laws (the integration's error).</p>")
+                 "accounted for by the laws (the integration's error, or an occupant's impacts on physical "
+                 "compartment walls).</p>")
     if vehicles:
         first = next(iter(vehicles.values()))
         dv, _ = _keyed(first, "delta_v")

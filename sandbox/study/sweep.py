@@ -44,7 +44,8 @@ MAX_SCENARIO_STEPS = 1e10
 """The most integration steps of all runs together (about 20 minutes on 2 cores)."""
 MAX_SWEEP_SECONDS = 3600.0
 """The longest a study that runs its cases one at a time (sandbox scenes) may be estimated
-to take [s], unless told to go on (``--yes``): the estimate times its first run."""
+to take [s], unless told to go on (``--yes``): the estimate times its second run (the
+first, cold, pays the imports)."""
 
 
 @dataclass(frozen=True)
@@ -267,7 +268,7 @@ def run(base: Deck | Study, varied: dict[str, np.ndarray], *, mode: str = DEFAUL
         limit_s: float | None = None) -> SweepResult:
     """Run a study: `base` (a side-impact deck run in `mode`, or any `Study`) with the `varied`
     inputs (name -> one value per run), in batches of at most `batch` runs, in process or on
-    the Dask `scheduler` (``local:N`` or an address).  A serial study estimated from its first
+    the Dask `scheduler` (``local:N`` or an address).  A serial study estimated from its second
     run to take longer than `limit_s` [s] is refused (`DeckError`) before the rest run."""
     study = SideStudy(base, mode) if isinstance(base, Deck) else base
     n = len(next(iter(varied.values())))
@@ -305,10 +306,10 @@ def _workers(scheduler: str | None) -> int:
     return int(text) if text.isdigit() and int(text) > 0 else 1
 
 
-def _check_estimate(first_s: float, runs: int, workers: int, limit_s: float) -> None:
-    estimate = first_s * runs / workers
+def _check_estimate(run_s: float, runs: int, workers: int, limit_s: float) -> None:
+    estimate = run_s * runs / workers
     if estimate > limit_s:
-        raise DeckError(f"the sweep's {runs} runs take about {_duration(estimate)} ({num(round(first_s, 3))} s "
+        raise DeckError(f"the sweep's {runs} runs take about {_duration(estimate)} ({num(round(run_s, 3))} s "
                         f"a run, timed on the second, {workers} worker{'s' * (workers > 1)}); valid: an estimate of at most "
                         f"{_duration(limit_s)}: fewer runs or a shorter stop, or --yes to run it anyway")
 

@@ -13,7 +13,7 @@ from reference.core import InputError, methods
 from reference.severity.pulse import pdof
 from sandbox.world.result import SandboxResult, SceneRun, channels
 from sandbox.world.scene import FACES, Scene
-from sandbox.world.space import MODES, REST_SPEED, SandboxSpace
+from sandbox.world.space import HOLD, LOAD, REST_SPEED, UNLOAD, SandboxSpace
 
 PROGRAM = "sandbox"
 """The program's name in the method registry."""
@@ -239,8 +239,6 @@ def _contact_summary(world: SandboxSpace, pair, rows, record: dict[str, np.ndarr
     return contact, collisions
 
 
-LOAD, HOLD, UNLOAD = (MODES.index(mode) for mode in ("load", "hold", "unload"))
-"""A contact's `space.MODES` by index (0: no force)."""
 
 
 def _pulses(mode: np.ndarray) -> list[tuple[int, int, int]]:

@@ -90,7 +90,7 @@ from pathlib import Path
 import numpy as np
 
 from reference import units
-from reference.core import DeckError, Field, InputError, num, parse_toml, shown, text_value
+from reference.core import Field, InputError, num, parse_toml, shown, text_value
 from reference.units import scene_factor, scene_unit
 from reference.world.crush import stiffest_response
 from reference.world.registry import FACE_LAWS, RESTRAINT_LAWS, TANGENTIAL_LAWS, TIRE_LAWS, Law, Param
@@ -376,10 +376,7 @@ class _Reader:
     # -- the parts ------------------------------------------------------------------
     def scene(self, data: dict) -> Scene:
         self.table(data, "", ("title", "units", "run", "vehicle", "occupant", "barrier", "contact"), ("vehicle",))
-        try:
-            title = text_value(data.get("title", ""), "title")
-        except DeckError as exc:
-            self.fail("", str(exc))
+        title = text_value(data.get("title", ""), "title", self.source)
         self.system = self.choice(data, "units", "", UNIT_SYSTEMS, "US")
         run = self.table(data.get("run", {}), "[run]", ("dt", "stop", "print_period"))
         dt, stop, print_period = (self.number(run, name, self.run_where(name), "time", 0.0, RUN_LIMITS[name],
@@ -661,8 +658,7 @@ class _Reader:
         two faces in series against each other with the pair's reduced mass, must leave
         `STEPS_PER_CONTACT` steps in half a period pi sqrt(m / k).  Speed: the fastest
         closing -- a vehicle's speed against a barrier, two vehicles' relative speed, each
-        with its box's corners' speed from its yaw rate (above 2000 vehicles twice the
-        fastest) -- must move less in a step than half of any face's reserve between its
+        with its box's corners' speed from its yaw rate -- must move less in a step than half of any face's reserve between its
         crushable depth and its vehicle's CG, so that a structure that bottoms out stops
         what hits it before the CG is reached.
         """
@@ -679,17 +675,12 @@ class _Reader:
         if len(vehicles) > 1:
             best = np.array([max(st.values()) for st in stiff])
             mass = np.array([v.mass for v in vehicles])
-            if len(vehicles) <= 2000:
-                series = best[:, None] * best[None, :] / (best[:, None] + best[None, :])
-                omega2 = series * (1.0 / mass[:, None] + 1.0 / mass[None, :])
-                np.fill_diagonal(omega2, 0.0)
-                i, j = np.unravel_index(int(np.argmax(omega2)), omega2.shape)
-                where = f"vehicles {vehicles[i].name!r} and {vehicles[j].name!r} against each other"
-                worst = max(worst or (0.0, ""), (math.sqrt(float(omega2[i, j])), where))
-            else:  # k_s (1/m_i + 1/m_j) <= k_i/m_i + k_j/m_j
-                i = int(np.argmax(best / mass))
-                worst = max(worst or (0.0, ""), (math.sqrt(2.0 * best[i] / mass[i]),
-                                                  f"vehicle {vehicles[i].name!r} against another"))
+            series = best[:, None] * best[None, :] / (best[:, None] + best[None, :])
+            omega2 = series * (1.0 / mass[:, None] + 1.0 / mass[None, :])
+            np.fill_diagonal(omega2, 0.0)
+            i, j = np.unravel_index(int(np.argmax(omega2)), omega2.shape)
+            where = f"vehicles {vehicles[i].name!r} and {vehicles[j].name!r} against each other"
+            worst = max(worst or (0.0, ""), (math.sqrt(float(omega2[i, j])), where))
         if worst and worst[0] * dt > limit:
             self.fail(self.run_where("dt"), f"dt = {num(dt)} s cannot resolve the stiffest contact, {worst[1]}: half a period "
                                f"{num(math.pi / worst[0])} s needs {STEPS_PER_CONTACT} steps; valid: dt <= "
@@ -698,11 +689,9 @@ class _Reader:
                               v.speed * math.sin(v.heading) + v.lateral_speed * math.cos(v.heading)) for v in vehicles])
         turning = np.array([abs(v.yaw_rate) * math.hypot(v.length, v.width) / 2 for v in vehicles])
         closing = float(np.max(np.hypot(*velocity.T) + turning)) if barriers else 0.0
-        if 1 < len(vehicles) <= 2000:
+        if len(vehicles) > 1:  # at most MAX_PARTS: every pair
             apart = np.hypot(*(velocity[:, None, :] - velocity[None, :, :]).transpose(2, 0, 1))
             closing = max(closing, float(np.max(apart + turning[:, None] + turning[None, :])))
-        elif len(vehicles) > 2000:
-            closing = max(closing, 2.0 * float(np.max(np.hypot(*velocity.T) + turning)))
         if closing == 0.0:
             return
         reserve, name = min((reach - v.faces[f].crushable_depth, f"vehicle {v.name!r} crush.{f}")
@@ -727,14 +716,14 @@ class _Reader:
 
 
 TOUCH_AREA = 1e-6
+"""An overlap at t = 0 up to this area [in^2] is bodies placed touching, not overlapping
+(the round-off of a heading of -90 deg puts a face 1e-14 in into another)."""
 MIN_RESTITUTION = 1e-3
 """The smallest restitution of a face other than 0: below it the unloading line is too
 steep for any step (1e-308 made its slope infinite)."""
 MAX_PARTS = 100
 """The most vehicles, occupants or barriers a scene may have, each: the contacts are
 looked for pair by pair (100 vehicles are 4950 pairs)."""
-"""An overlap at t = 0 up to this area [in^2] is bodies placed touching, not overlapping
-(the round-off of a heading of -90 deg puts a face 1e-14 in into another)."""
 WALL_THICKNESS = 1e4
 """How far a wall reaches behind its face [in]: nothing passes it."""
 

@@ -95,10 +95,10 @@ TURNED = math.radians(50.0)
 (past 45 deg, where the next face faces it better, with a margin against flicker) hits
 with another face: a secondary impact, on the same struck face's strips."""
 MODES = ("none", "load", "hold", "unload")
-HOLD = MODES.index("hold")
 """What a contact does in a step: no force; loading along its law; held (the plastic law's
 last step held to what stops the approach, a push pressed on the largest crush, a
 bottomed-out stop); unloading along its restitution."""
+LOAD, HOLD, UNLOAD = (MODES.index(mode) for mode in ("load", "hold", "unload"))
 
 
 @dataclass
@@ -192,9 +192,11 @@ class ContactPair:
     """... and its largest."""
     other_strip: np.ndarray | None = None
     """The other face's strip facing each strip of the struck face (at first contact) ..."""
+    facing: np.ndarray | None = None
+    """... and the other face's strips that face one of the struck face's ..."""
     struck_strip: np.ndarray | None = None
-    """... and the struck face's strip facing each of the other's (-1: none), so that where
-    the other's strips are the narrower, each takes the crush of the strip facing it."""
+    """... and the struck face's strip facing each of those, so that where the other's
+    strips are the narrower, each takes the crush of the strip facing it."""
     bearing: float | None = None
     """Against a pole: the bearing of the vehicle's CG from the pole at first contact, in
     the vehicle's frame [rad] (`SandboxSpace._turned_from_barrier`)."""
@@ -622,11 +624,11 @@ class SandboxSpace:
         other = (self.vehicles[pair.other].name if pair.other is not None else self.scene.barriers[pair.barrier].name)
         return (self.vehicles[pair.struck].name, other)
 
-    def _facing_strips(self, pair: ContactPair, a, u, inward, strips) -> tuple[np.ndarray, np.ndarray]:
+    def _facing_strips(self, pair: ContactPair, a, u, inward, strips) -> tuple[np.ndarray, ...]:
         """The other face's strip facing each strip of the struck face (where the other
-        body's surface is along each strip's line, projected on the other face), and the
-        struck face's strip facing each of the other's (its centre projected on the struck
-        face; -1 beyond the struck face's ends)."""
+        body's surface is along each strip's line, projected on the other face); the other
+        face's strips whose centre projects on the struck face, and the struck face's strip
+        there."""
         damage = self.damage[pair.other][pair.other_face]
         poly = self.polygon(pair.other)
         oa, ob = poly[pair.other_face], poly[(pair.other_face + 1) % 4]
@@ -638,8 +640,8 @@ class SandboxSpace:
         centres = damage.centres
         along = (oa[0] + ox * centres - a[0]) * u[0] + (oa[1] + oy * centres - a[1]) * u[1]
         struck = self.damage[pair.struck][pair.struck_face]
-        facing = np.where((along >= 0.0) & (along <= struck.length), struck.strip_of(along), -1)
-        return other, facing
+        facing = np.flatnonzero((along >= 0.0) & (along <= struck.length))
+        return other, facing, struck.strip_of(along[facing])
 
     def _contact(self, key: tuple, add) -> bool:
         """One touching pair's forces; False if the bodies no longer reach the struck face
@@ -684,7 +686,7 @@ class SandboxSpace:
             return geometry.area_centroid(geometry.clip(poly, o_poly))[0] > 0.0
         other_damage = self.damage[other][pair.other_face] if other is not None else None
         if other is not None and pair.other_strip is None:
-            pair.other_strip, pair.struck_strip = self._facing_strips(pair, a, u, inward, strips)
+            pair.other_strip, pair.facing, pair.struck_strip = self._facing_strips(pair, a, u, inward, strips)
         if pair.memory is None:  # a dent already there is met again, not crushed anew
             before = damage.residual.copy()
             if other_damage is not None:
@@ -869,21 +871,21 @@ class SandboxSpace:
                                     held_width=strips.old_width,
                                     closing=approach + spin * centroid > 0.0, restitution=pair.restitution)
             memory, pair.strip_last, pair.strip_max = step.contact.memory, step.strip_last, step.strip_max
-            loads = bool(step.contact.loading[0])
-            loading = touched if loads else np.zeros(width.shape, dtype=bool)
+            loaded = bool(step.contact.loading[0])
+            loading = touched if loaded else np.zeros(width.shape, dtype=bool)
             residual_1, residual_2 = step.residual_1, step.residual_2
         else:
             step = crush_force(strips.depth, pair.memory, pair.curve, closing=(approach + spin * strips.centre > 0.0)
                                & touched, restitution=pair.restitution)
             memory = step.memory
             loading = step.loading & touched
-            loads = bool(loading.any())
+            loaded = bool(loading.any())
             residual_1, residual_2 = memory.residual(pair.restitution)
         pair.memory = memory
         crush_1, crush_2 = step.crush_1, step.crush_2
         force = width * step.force  # on each strip [lb]
         held = False
-        if pair.plastic and loads:  # the rigid-plastic law: no more than stops the approach
+        if pair.plastic and loaded:  # the rigid-plastic law: no more than stops the approach
             pushing = force if pair.mean else np.where(loading, force, 0.0)
             pushed = float(pushing.sum())
             at = float(pushing.dot(strips.centre)) / pushed if pushed > 0.0 else 0.0
@@ -918,7 +920,7 @@ class SandboxSpace:
             if stop > total:
                 moment += (stop - total) * at
                 total = stop
-                held = held or not loads
+                held = held or not loaded
             for owner, face, hit in ((struck, FACES[pair.struck_face], deep_1.any()),
                                      (other, FACES[pair.other_face] if other is not None else None, deep_2.any())):
                 if hit and (owner, face) not in pair.bottomed:
@@ -926,11 +928,11 @@ class SandboxSpace:
                     self.events.append((self.t, "bottomed out", (self.vehicles[owner].name, face)))
         pair.crush_struck = float(width.dot(crush_1)) / engaged
         pair.crush_other = float(width.dot(crush_2)) / engaged if other is not None else 0.0
-        if loads:
+        if loaded:
             pair.max_crush = max(pair.max_crush, float(area.sum()) / engaged)
         np.maximum(pair.reach, width, out=pair.reach)
         self._damage(pair, damage, other_damage, strips, touched, crush_1, crush_2, residual_1, residual_2)
-        return total, moment, 2 if held else 1 if loads else 3
+        return total, moment, HOLD if held else LOAD if loaded else UNLOAD
 
     def _damage(self, pair: ContactPair, damage: FaceDamage, other_damage, strips, touched, crush_1, crush_2,
                 residual_1, residual_2) -> None:
@@ -950,11 +952,11 @@ class SandboxSpace:
             return
         # each touched strip's crush goes to the other's strip facing it, and each of the
         # other's strips facing a touched strip takes its crush (the narrower strips all get one)
-        facing = np.flatnonzero(pair.struck_strip >= 0)
-        facing = facing[touched[pair.struck_strip[facing]]]
-        hit = np.r_[pair.other_strip[touched], facing]
-        residual = np.r_[residual_2[touched], residual_2[pair.struck_strip[facing]]]
-        crush = np.r_[crush_2[touched], crush_2[pair.struck_strip[facing]]]
+        facing = touched[pair.struck_strip]
+        opposite = pair.struck_strip[facing]
+        hit = np.concatenate((pair.other_strip[touched], pair.facing[facing]))
+        residual = np.concatenate((residual_2[touched], residual_2[opposite]))
+        crush = np.concatenate((crush_2[touched], crush_2[opposite]))
         # several strips of the struck face may face one of the other's: the deepest counts
         np.maximum.at(other_damage.residual, hit, residual)
         np.maximum.at(other_damage.dynamic, hit, crush)

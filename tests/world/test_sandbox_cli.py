@@ -325,3 +325,14 @@ def test_the_printout_writes_no_negative_zero(capsys, tmp_path):
     code, out, _ = cli(capsys, "sandbox", scene)
     assert code == 0 and "0.00" in out
     assert not re.search(r"-0\.0+(?![0-9])", out), out
+
+
+def test_body_names_are_not_units_in_an_si_summary():
+    """A body named like a unit suffix keeps its name, and its numbers, wherever a summary
+    is keyed by body (a collision's PDOF and delta-V, the vehicles)."""
+    summary = {"vehicles": {"car_in": {"max_crush_in": {"front": 10.0}}},
+               "collisions": [{"pdof_deg": {"car_in": 30.0}, "delta_v_mph": {"car_in": {"magnitude": 10.0}}}]}
+    si = units.in_system(summary, "SI")
+    assert si["vehicles"]["car_in"]["max_crush_m"]["front"] == pytest.approx(0.254)
+    assert si["collisions"][0]["pdof_deg"] == {"car_in": 30.0}
+    assert si["collisions"][0]["delta_v_km_h"]["car_in"]["magnitude"] == pytest.approx(16.09344)
