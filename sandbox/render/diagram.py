@@ -15,12 +15,12 @@ from __future__ import annotations
 
 import numpy as np
 from matplotlib.figure import Figure
-from matplotlib.patches import Circle, Polygon
+from matplotlib.patches import Polygon
 
 from reference import units
 from sandbox.render.figure import figure, png_bytes
 from sandbox.render.gif import BODY_COLOURS, tint
-from sandbox.render.scene import _dented, _dents_at, _to_ground
+from sandbox.render.scene import _dented, _dents_at, _to_ground, plot_barriers
 from sandbox.world.result import SandboxResult
 from sandbox.world.scene import FACES
 
@@ -76,11 +76,7 @@ def diagram(result: SandboxResult, i: int = 0, summary: dict | None = None, dpi:
     dents = _dents_at(result, i, last)
     fig = figure(9.0, 7.0, dpi)
     ax = fig.subplots()
-    for barrier in scene.barriers:
-        if barrier.kind == "pole":
-            ax.add_patch(Circle(np.divide(barrier.center, per), barrier.radius / per, color="0.5"))
-        else:
-            ax.plot(*(np.array([barrier.start, barrier.end]).T / per), color="0.3", lw=3)
+    plot_barriers(ax, scene, per)
     for k, v in enumerate(scene.vehicles):
         edge = BODY_COLOURS[k % len(BODY_COLOURS)]
         fill, edge = (tuple(c / 255 for c in colour) for colour in (tint(edge), edge))

@@ -265,6 +265,16 @@ def gif_bytes(result: SandboxResult, i: int = 0, settings: GifSettings | None = 
     return encode(frames(result, i, settings), PALETTE, settings)
 
 
+def plot_barriers(ax, scene, per: float) -> None:
+    """The scene's walls and poles on matplotlib axes, in model units over `per` (the
+    scene's length unit)."""
+    for barrier in scene.barriers:
+        if barrier.kind == "pole":
+            ax.add_patch(Circle(np.divide(barrier.center, per), barrier.radius / per, color="0.5"))
+        else:
+            ax.plot(*(np.array([barrier.start, barrier.end]).T / per), color="0.3", lw=3)
+
+
 def scene_png(result: SandboxResult, i: int = 0, dpi: int = 110) -> bytes:
     """Top view of the paths; each vehicle's speed, acceleration (vehicle frame) and the
     contacts' crush forces; the occupants' lateral acceleration."""
@@ -287,11 +297,7 @@ def scene_png(result: SandboxResult, i: int = 0, dpi: int = 110) -> bytes:
     for k, c in enumerate(run.contacts, start=1):
         h = c["history"]
         force.plot(t[h["step"]], h["force"] / per_force / 1000, label=f"{k}: {' / '.join(c['bodies'])}")
-    for barrier in scene.barriers:
-        if barrier.kind == "pole":
-            paths.add_patch(Circle(np.divide(barrier.center, per_length), barrier.radius / per_length, color="0.5"))
-        else:
-            paths.plot(*(np.array([barrier.start, barrier.end]).T / per_length), color="0.3", lw=3)
+    plot_barriers(paths, scene, per_length)
     paths.set_aspect("equal", adjustable="datalim")  # a straight path keeps the panel's size
     paths.invert_yaxis()  # Y to the vehicle's right, drawn down as in the GIF
     length, speed_unit = (units.scene_unit(q, scene.units) for q in ("length", "speed"))
